@@ -1,0 +1,28 @@
+# pcl_gamma_bench: timing and memory of Delaunay3D, optionally against CGAL.
+# See bench/README.md.
+
+# CGAL is optional: without it the benchmark still builds and --vs-cgal says
+# that it is unavailable. Only cgal_peer.cpp includes CGAL; it is a small static
+# library so that CGAL's compile flags (-frounding-math) stay out of main.cpp.
+find_package(CGAL QUIET)
+
+add_library(pcl_gamma_bench_cgal_peer STATIC cgal_peer.cpp)
+if(CGAL_FOUND)
+  message(STATUS "pcl_gamma_bench: CGAL ${CGAL_VERSION} found, --vs-cgal enabled")
+  target_link_libraries(pcl_gamma_bench_cgal_peer PRIVATE CGAL::CGAL)
+  target_compile_definitions(pcl_gamma_bench_cgal_peer PRIVATE PCL_GAMMA_BENCH_HAVE_CGAL=1)
+  # CGAL's headers are found under system include directories, so their own
+  # warnings are not reported; our warnings apply to cgal_peer.cpp itself.
+else()
+  message(STATUS "pcl_gamma_bench: CGAL not found, --vs-cgal disabled")
+endif()
+target_compile_options(pcl_gamma_bench_cgal_peer PRIVATE ${PCL_GAMMA_WARNINGS})
+
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Release")
+  message(STATUS "pcl_gamma_bench: CMAKE_BUILD_TYPE is '${CMAKE_BUILD_TYPE}', not Release: "
+    "its timings are not representative")
+endif()
+
+add_executable(pcl_gamma_bench main.cpp)
+target_link_libraries(pcl_gamma_bench PRIVATE pcl_gamma pcl_gamma_bench_cgal_peer)
+target_compile_options(pcl_gamma_bench PRIVATE ${PCL_GAMMA_WARNINGS})

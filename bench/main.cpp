@@ -1,0 +1,519 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+
+// pcl_gamma_bench: timing and memory of the 3D Delaunay tetrahedrization, and
+// a generator of test clouds. See bench/README.md and usage() below.
+
+#include "cgal_peer.h"
+
+#include <pcl_gamma/delaunay3d.h>
+#include <pcl_gamma/xyz_io.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#ifdef __GLIBC__
+#include <climits>
+#include <malloc.h>
+#if __GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33)
+#define PCL_GAMMA_BENCH_HAVE_MALLINFO2 1
+#endif
+#endif
+
+namespace
+{
+
+const char* const kUsage =
+    "usage:\n"
+    "  pcl_gamma_bench delaunay FILE.xyz [--repeat N] [--vs-cgal] [--warm-heap]\n"
+    "      Tetrahedrize the points of FILE.xyz and print one JSON line:\n"
+    "      {\"tool\":\"pcl_gamma\",\"points\":P,\"cells\":C,\"seconds\":S,\n"
+    "       \"bytes_per_point\":B,\"heap_bytes_per_point\":H}\n"
+    "      seconds: the build only, median of N runs (default 1). cells: finite\n"
+    "      tetrahedra. bytes_per_point: memoryBytes()/P. heap_bytes_per_point:\n"
+    "      growth of the malloc heap in use across the build, per point.\n"
+    "      --vs-cgal: also run CGAL's Delaunay_triangulation_3 (Epick, range\n"
+    "      insertion) on the same points, alternating with ours, and print its\n"
+    "      line and a line of ratios (ours / CGAL).\n"
+    "      --warm-heap: keep freed memory in the heap (glibc: no mmap, no trim), so\n"
+    "      that runs after the first reuse memory the process already touched and\n"
+    "      do not pay first-touch page faults. Default: off (a cold build).\n"
+    "  pcl_gamma_bench gen KIND N SEED FILE.xyz\n"
+    "      Write N points drawn with std::mt19937_64(SEED). KIND is one of\n"
+    "      cube      uniform in [0,1]^3\n"
+    "      sphere    unit sphere, radius 1 + 1e-4 * gaussian noise\n"
+    "      cosphere  uniform directions x/|x|: co-spherical up to rounding\n"
+    "      grid      integer grid k^3, k = round(cbrt(N)), in shuffled order\n"
+    "      bumpy     r = 1 + 0.2 sin(5 theta) sin(5 phi) along uniform directions\n"
+    "      clustered a few dense Gaussian clusters in [0,1]^3\n";
+
+int
+fail(const std::string& message)
+{
+  std::fprintf(stderr, "pcl_gamma_bench: %s\n", message.c_str());
+  return 1;
+}
+
+// ---------------------------------------------------------------------------
+// Random clouds. The distributions are written out here instead of using
+// std::uniform_real_distribution and friends, whose algorithms the standard
+// leaves to the library: the same (KIND, N, SEED) gives the same file with
+// any standard library.
+
+class Rng
+{
+public:
+  explicit Rng(std::uint64_t seed) : engine_(seed) {}
+
+  /** \brief Uniform in [0, 1), 53 random bits. */
+  double
+  uniform()
+  {
+    return double(engine_() >> 11) * 0x1.0p-53;
+  }
+
+  /** \brief Standard normal (Marsaglia's polar method). */
+  double
+  gaussian()
+  {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    double u, v, s;
+    do {
+      u = 2.0 * uniform() - 1.0;
+      v = 2.0 * uniform() - 1.0;
+      s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+    const double f = std::sqrt(-2.0 * std::log(s) / s);
+    spare_ = v * f;
+    has_spare_ = true;
+    return u * f;
+  }
+
+  /** \brief Uniform integer in [0, n), n > 0, without modulo bias. */
+  std::uint64_t
+  below(std::uint64_t n)
+  {
+    const std::uint64_t limit = UINT64_MAX - UINT64_MAX % n;
+    std::uint64_t r;
+    do
+      r = engine_();
+    while (r >= limit);
+    return r % n;
+  }
+
+  /** \brief Uniform direction: a normalised Gaussian vector (x/|x| in double). */
+  void
+  direction(double d[3])
+  {
+    double len2;
+    do {
+      for (int i = 0; i < 3; ++i)
+        d[i] = gaussian();
+      len2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    } while (len2 < 1e-200);
+    const double len = std::sqrt(len2);
+    for (int i = 0; i < 3; ++i)
+      d[i] /= len;
+  }
+
+private:
+  std::mt19937_64 engine_;
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+};
+
+void
+genCube(Rng& rng, std::size_t n, std::vector<double>& xyz)
+{
+  for (std::size_t i = 0; i < 3 * n; ++i)
+    xyz.push_back(rng.uniform());
+}
+
+void
+genSphere(Rng& rng, std::size_t n, bool noise, std::vector<double>& xyz)
+{
+  for (std::size_t i = 0; i < n; ++i) {
+    double d[3];
+    rng.direction(d);
+    const double r = noise ? 1.0 + 1e-4 * rng.gaussian() : 1.0;
+    for (double c : d)
+      xyz.push_back(noise ? r * c : c);
+  }
+}
+
+void
+genBumpy(Rng& rng, std::size_t n, std::vector<double>& xyz)
+{
+  for (std::size_t i = 0; i < n; ++i) {
+    double d[3];
+    rng.direction(d);
+    const double theta = std::acos(std::max(-1.0, std::min(1.0, d[2]))); // polar angle
+    const double phi = std::atan2(d[1], d[0]);                           // azimuth
+    const double r = 1.0 + 0.2 * std::sin(5.0 * theta) * std::sin(5.0 * phi);
+    for (double c : d)
+      xyz.push_back(r * c);
+  }
+}
+
+/** \brief Writes k^3 points, k = round(cbrt(n)); returns k. */
+std::size_t
+genGrid(Rng& rng, std::size_t n, std::vector<double>& xyz)
+{
+  const std::size_t k = std::max<std::size_t>(1, std::size_t(std::llround(std::cbrt(double(n)))));
+  const std::size_t count = k * k * k;
+  std::vector<std::size_t> order(count);
+  for (std::size_t i = 0; i < count; ++i)
+    order[i] = i;
+  for (std::size_t i = count; i > 1; --i) // Fisher-Yates
+    std::swap(order[i - 1], order[rng.below(i)]);
+  for (std::size_t id : order) {
+    xyz.push_back(double(id % k));
+    xyz.push_back(double(id / k % k));
+    xyz.push_back(double(id / (k * k)));
+  }
+  return k;
+}
+
+void
+genClustered(Rng& rng, std::size_t n, std::vector<double>& xyz)
+{
+  constexpr int kClusters = 6;
+  double center[kClusters][3];
+  double sigma[kClusters];
+  for (int c = 0; c < kClusters; ++c) {
+    for (double& x : center[c])
+      x = 0.15 + 0.7 * rng.uniform();
+    sigma[c] = 0.005 + 0.025 * rng.uniform();
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t c = rng.below(kClusters);
+    for (int j = 0; j < 3; ++j)
+      xyz.push_back(center[c][j] + sigma[c] * rng.gaussian());
+  }
+}
+
+bool
+parseCount(const char* s, std::size_t& n)
+{
+  // Accepts "100000" and "1e5".
+  char* end = nullptr;
+  const double v = std::strtod(s, &end);
+  if (end == s || *end != '\0' || !(v >= 1.0 && v <= 1e10) || v != std::floor(v))
+    return false;
+  n = std::size_t(v);
+  return true;
+}
+
+int
+runGen(int argc, char** argv)
+{
+  if (argc != 6)
+    return fail(std::string("gen: expected KIND N SEED FILE.xyz\n") + kUsage);
+  const std::string kind = argv[2];
+  std::size_t n = 0;
+  if (!parseCount(argv[3], n))
+    return fail(std::string("gen: N must be a positive integer, got '") + argv[3] + "'");
+  char* end = nullptr;
+  const unsigned long long seed = std::strtoull(argv[4], &end, 10);
+  if (end == argv[4] || *end != '\0' || argv[4][0] == '-')
+    return fail(std::string("gen: SEED must be a non-negative integer, got '") + argv[4] + "'");
+  const std::string path = argv[5];
+
+  Rng rng(seed);
+  std::vector<double> xyz;
+  xyz.reserve(3 * n);
+  std::string note;
+  if (kind == "cube")
+    genCube(rng, n, xyz);
+  else if (kind == "sphere")
+    genSphere(rng, n, true, xyz);
+  else if (kind == "cosphere")
+    genSphere(rng, n, false, xyz);
+  else if (kind == "grid") {
+    const std::size_t k = genGrid(rng, n, xyz);
+    note = " (grid " + std::to_string(k) + "^3)";
+  }
+  else if (kind == "bumpy")
+    genBumpy(rng, n, xyz);
+  else if (kind == "clustered")
+    genClustered(rng, n, xyz);
+  else
+    return fail("gen: unknown KIND '" + kind +
+                "' (cube, sphere, cosphere, grid, bumpy, clustered)");
+
+  std::string error;
+  if (!pcl_gamma::writeXyz(path, xyz, &error))
+    return fail("gen: " + error);
+  std::fprintf(stderr, "pcl_gamma_bench: wrote %zu points%s to %s\n", xyz.size() / 3,
+               note.c_str(), path.c_str());
+  return 0;
+}
+
+// ---------------------------------------------------------------------------
+// Measurement.
+
+/**
+ * \brief Bytes of heap in use: what malloc has handed out and not been given
+ * back, or -1 when this C library has no mallinfo2().
+ *
+ * This is glibc's mallinfo2() uordblks (bytes in use in the arenas, summed over
+ * all arenas) plus hblkhd (bytes in chunks glibc serves directly with mmap).
+ * uordblks alone would miss large blocks: a request above M_MMAP_THRESHOLD
+ * (128 KiB at start, raised dynamically up to 32 MiB) is mmapped and counted
+ * only in hblkhd. Allocator headers and rounding are included, which is the
+ * point: this is what the process really retains, next to memoryBytes(), which
+ * is the structure's own count of its arrays' capacities.
+ */
+long long
+heapInUse()
+{
+#ifdef PCL_GAMMA_BENCH_HAVE_MALLINFO2
+  const struct mallinfo2 mi = mallinfo2();
+  return static_cast<long long>(mi.uordblks + mi.hblkhd);
+#else
+  return -1;
+#endif
+}
+
+/**
+ * \brief For --warm-heap: make glibc keep freed memory for reuse instead of
+ * returning it to the system, so that only the first run pays the page faults
+ * of first-touching its memory (on a VM they can cost 10 us per 4 KiB page).
+ * Serve every request from the arenas (M_MMAP_MAX = 0) and never trim them
+ * (M_TRIM_THRESHOLD as large as mallopt takes). Returns false without glibc.
+ */
+bool
+keepHeapWarm()
+{
+#ifdef __GLIBC__
+  return mallopt(M_MMAP_MAX, 0) == 1 && mallopt(M_TRIM_THRESHOLD, INT_MAX) == 1;
+#else
+  return false;
+#endif
+}
+
+double
+median(std::vector<double> v)
+{
+  if (v.empty())
+    return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+/** \brief JSON number, or null for NaN/infinity. */
+std::string
+jsonNumber(double x)
+{
+  if (!std::isfinite(x))
+    return "null";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+/** \brief Measurements of one tool over the repeated runs. */
+struct Runs
+{
+  std::vector<double> seconds;
+  std::vector<double> bytes;      // structure's own count, per run
+  std::vector<double> heap_bytes; // heap growth across the build, per run
+  std::size_t cells = 0;          // finite cells of the last run
+  bool cells_stable = true;       // same count in every run
+
+  void
+  add(double s, std::size_t c, std::size_t mem, long long heap_before, long long heap_after)
+  {
+    if (!seconds.empty() && c != cells)
+      cells_stable = false;
+    seconds.push_back(s);
+    cells = c;
+    bytes.push_back(double(mem));
+    heap_bytes.push_back(heap_before < 0 ? std::nan("") : double(heap_after - heap_before));
+  }
+};
+
+struct Summary
+{
+  double seconds;
+  double bytes_per_point;
+  double heap_bytes_per_point;
+};
+
+Summary
+summarize(const Runs& r, std::size_t points)
+{
+  const double p = double(points);
+  return {median(r.seconds), median(r.bytes) / p, median(r.heap_bytes) / p};
+}
+
+void
+printTool(const char* tool, std::size_t points, std::size_t cells, const Summary& s)
+{
+  std::printf("{\"tool\":\"%s\",\"points\":%zu,\"cells\":%zu,\"seconds\":%s,"
+              "\"bytes_per_point\":%s,\"heap_bytes_per_point\":%s}\n",
+              tool, points, cells, jsonNumber(s.seconds).c_str(),
+              jsonNumber(s.bytes_per_point).c_str(), jsonNumber(s.heap_bytes_per_point).c_str());
+}
+
+using Clock = std::chrono::steady_clock;
+
+double
+secondsSince(Clock::time_point t0)
+{
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+int
+runDelaunay(int argc, char** argv)
+{
+  std::string path;
+  long repeat = 1;
+  bool vs_cgal = false;
+  bool warm_heap = false;
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--repeat") {
+      if (i + 1 >= argc)
+        return fail("delaunay: --repeat needs a value");
+      char* end = nullptr;
+      repeat = std::strtol(argv[++i], &end, 10);
+      if (end == argv[i] || *end != '\0' || repeat < 1 || repeat > 1000000)
+        return fail(std::string("delaunay: --repeat must be a positive integer, got '") +
+                    argv[i] + "'");
+    }
+    else if (arg == "--vs-cgal")
+      vs_cgal = true;
+    else if (arg == "--warm-heap")
+      warm_heap = true;
+    else if (!arg.empty() && arg[0] == '-')
+      return fail("delaunay: unknown option '" + arg + "'\n" + kUsage);
+    else if (path.empty())
+      path = arg;
+    else
+      return fail("delaunay: more than one input file ('" + path + "', '" + arg + "')");
+  }
+  if (path.empty())
+    return fail(std::string("delaunay: no input file\n") + kUsage);
+  if (vs_cgal && !pcl_gamma_bench::cgalAvailable())
+    return fail("delaunay: --vs-cgal: this pcl_gamma_bench was built without CGAL "
+                "(find_package(CGAL) failed when bench/ was configured); install CGAL "
+                "(Debian: libcgal-dev) and reconfigure");
+  if (warm_heap && !keepHeapWarm())
+    return fail("delaunay: --warm-heap: not supported with this C library (needs glibc)");
+#ifndef NDEBUG
+  std::fprintf(stderr, "pcl_gamma_bench: warning: built without NDEBUG (not a Release "
+                       "build); the timings are not representative\n");
+#endif
+
+  std::vector<double> xyz;
+  std::string error;
+  if (!pcl_gamma::readXyz(path, xyz, &error))
+    return fail("delaunay: " + error);
+  const std::size_t n = xyz.size() / 3;
+  if (n == 0)
+    return fail("delaunay: '" + path + "' has no points");
+
+  // Built outside the loop: the conversion to CGAL's Point_3 is input
+  // preparation, like reading the file is for ours.
+  std::unique_ptr<pcl_gamma_bench::CgalPeer> peer;
+  if (vs_cgal)
+    peer.reset(new pcl_gamma_bench::CgalPeer(xyz));
+
+  // Runs alternate (ours, CGAL, ours, CGAL, ...) so that both see the same
+  // machine state on average. Each timed region is the build alone; the heap
+  // is read right before and right after it, with the structure still alive,
+  // and the structure is destroyed only after that.
+  Runs ours, cgal;
+  std::size_t cgal_vertices = 0;
+  for (long r = 0; r < repeat; ++r) {
+    {
+      pcl_gamma::Delaunay3D dt;
+      const long long h0 = heapInUse();
+      const Clock::time_point t0 = Clock::now();
+      const bool ok = dt.build(xyz.data(), n);
+      const double s = secondsSince(t0);
+      const long long h1 = heapInUse();
+      if (!ok)
+        return fail("delaunay: build failed on '" + path + "': " + dt.status().message);
+      ours.add(s, dt.numFiniteCells(), dt.memoryBytes(), h0, h1);
+    }
+    if (peer) {
+      peer->clear();
+      const long long h0 = heapInUse();
+      const Clock::time_point t0 = Clock::now();
+      peer->build();
+      const double s = secondsSince(t0);
+      const long long h1 = heapInUse();
+      cgal.add(s, peer->numFiniteCells(), peer->memoryBytes(), h0, h1);
+      cgal_vertices = peer->numVertices();
+      peer->clear();
+    }
+  }
+
+  const Summary s_ours = summarize(ours, n);
+  printTool("pcl_gamma", n, ours.cells, s_ours);
+  if (!ours.cells_stable)
+    std::fprintf(stderr, "pcl_gamma_bench: warning: pcl_gamma's cell count changed between "
+                         "runs (the last is printed)\n");
+  if (peer) {
+    const Summary s_cgal = summarize(cgal, n);
+    printTool("cgal", n, cgal.cells, s_cgal);
+    const bool equal = ours.cells == cgal.cells;
+    std::printf("{\"ratio_seconds\":%s,\"ratio_bytes_per_point\":%s,"
+                "\"ratio_heap_bytes_per_point\":%s,\"cells_equal\":%s}\n",
+                jsonNumber(s_ours.seconds / s_cgal.seconds).c_str(),
+                jsonNumber(s_ours.bytes_per_point / s_cgal.bytes_per_point).c_str(),
+                jsonNumber(s_ours.heap_bytes_per_point / s_cgal.heap_bytes_per_point).c_str(),
+                equal ? "true" : "false");
+    if (!equal)
+      std::fprintf(stderr,
+                   "pcl_gamma_bench: warning: finite cells differ: pcl_gamma %zu, CGAL %zu "
+                   "(%zu CGAL vertices). In general position they must be equal; with "
+                   "co-spherical points (a grid) the Delaunay tetrahedrization is not unique "
+                   "and the two symbolic perturbations may pick different ones\n",
+                   ours.cells, cgal.cells, cgal_vertices);
+  }
+  std::fflush(stdout);
+  return 0;
+}
+
+} // namespace
+
+int
+main(int argc, char** argv)
+{
+  if (argc < 2)
+    return fail(std::string("no command\n") + kUsage);
+  const std::string command = argv[1];
+  try {
+    if (command == "delaunay")
+      return runDelaunay(argc, argv);
+    if (command == "gen")
+      return runGen(argc, argv);
+    if (command == "--help" || command == "-h" || command == "help") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+  }
+  catch (const std::exception& e) {
+    return fail(std::string("error: ") + e.what());
+  }
+  return fail("unknown command '" + command + "'\n" + kUsage);
+}

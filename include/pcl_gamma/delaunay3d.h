@@ -1,0 +1,212 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace pcl_gamma
+{
+
+/** \brief Outcome of a Delaunay3D::build() call (DESIGN §4). */
+struct DelaunayStatus
+{
+  enum class Code
+  {
+    Ok,            ///< every distinct point is a vertex
+    TooFewPoints,  ///< fewer than 4 distinct points
+    NonFinite,     ///< some coordinate is NaN or infinite
+    AllCollinear,  ///< every point lies on one line
+    AllCoplanar,   ///< every point lies in one plane (use the 2D mode)
+    TooManyPoints, ///< more than Delaunay3D::kMaxPoints points
+    NotBuilt       ///< build() has not been called
+  };
+  Code code = Code::NotBuilt;
+  std::string message;          ///< human-readable explanation, empty when Ok
+  std::size_t points = 0;       ///< input points
+  std::size_t duplicates = 0;   ///< exact duplicates merged into an earlier point
+  bool ok() const { return code == Code::Ok; }
+};
+
+/**
+ * \brief Exact 3D Delaunay tetrahedrization (Bowyer-Watson insertion in BRIO
+ * order along a Hilbert curve, visibility walk, exact predicates with a
+ * symbolic perturbation, DESIGN §2).
+ *
+ * Storage is flat (Geogram style): cell c has vertices vertex(c, 0..3) and,
+ * across the face opposite vertex i, the neighbour neighbor(c, i). The convex
+ * hull is closed by a vertex at infinity, kInfinite: every hull face is the
+ * finite face of exactly one infinite cell. Finite cells are positively
+ * oriented (orient3d > 0); an infinite cell is oriented as if kInfinite were a
+ * point beyond its hull face.
+ *
+ * Vertex ids are the indices of the input points. An exact duplicate of an
+ * earlier point is not inserted; representative() maps it to that point.
+ */
+class Delaunay3D
+{
+public:
+  static constexpr std::uint32_t kInfinite = 0x7fffffffu; ///< the vertex at infinity
+  static constexpr std::uint32_t kNone = 0xffffffffu;     ///< "no cell / no vertex"
+  static constexpr std::size_t kMaxPoints = (std::size_t(1) << 27); ///< index-space limit
+
+  Delaunay3D() = default;
+
+  /** \brief Build the tetrahedrization of \a n points given as x,y,z triples.
+   * The coordinates are copied. Returns status().ok(). */
+  bool
+  build(const double* xyz, std::size_t n);
+
+  /** \brief Convenience overload for a flat x,y,z array. */
+  bool
+  build(const std::vector<double>& xyz)
+  {
+    return build(xyz.data(), xyz.size() / 3);
+  }
+
+  const DelaunayStatus&
+  status() const
+  {
+    return status_;
+  }
+
+  /** \brief Number of input points (vertices and merged duplicates). */
+  std::size_t
+  numPoints() const
+  {
+    return coords_.size() / 3;
+  }
+  /** \brief Number of points that are vertices (input points minus duplicates). */
+  std::size_t
+  numVertices() const
+  {
+    return num_vertices_;
+  }
+  /** \brief Number of cells, finite and infinite. Cell ids are 0..numCells()-1. */
+  std::size_t
+  numCells() const
+  {
+    return cell_vertex_.size() / 4;
+  }
+  std::size_t
+  numFiniteCells() const;
+  /** \brief Number of convex-hull faces (= number of infinite cells). */
+  std::size_t
+  numHullFaces() const
+  {
+    return numCells() - numFiniteCells();
+  }
+
+  /** \brief Coordinates of input point \a v (3 doubles). */
+  const double*
+  point(std::uint32_t v) const
+  {
+    return &coords_[3 * std::size_t(v)];
+  }
+  /** \brief Vertex \a i (0..3) of cell \a c; may be kInfinite. */
+  std::uint32_t
+  vertex(std::uint32_t c, int i) const
+  {
+    return cell_vertex_[4 * std::size_t(c) + i];
+  }
+  /** \brief The cell across the face of \a c opposite vertex \a i. */
+  std::uint32_t
+  neighbor(std::uint32_t c, int i) const
+  {
+    return cell_adj_[4 * std::size_t(c) + i] >> 2;
+  }
+  /** \brief The index j such that neighbor(neighbor(c,i), j) == c. */
+  int
+  mirrorIndex(std::uint32_t c, int i) const
+  {
+    return int(cell_adj_[4 * std::size_t(c) + i] & 3u);
+  }
+  bool
+  isInfinite(std::uint32_t c) const
+  {
+    return infiniteIndex(c) >= 0;
+  }
+  /** \brief Position (0..3) of kInfinite in cell \a c, or -1 for a finite cell. */
+  int
+  infiniteIndex(std::uint32_t c) const;
+  /** \brief Position of vertex \a v in cell \a c, or -1. */
+  int
+  indexOf(std::uint32_t c, std::uint32_t v) const;
+
+  /** \brief For an input point: the vertex it was merged into (itself when it
+   * is a vertex). */
+  std::uint32_t
+  representative(std::uint32_t v) const;
+  /** \brief (duplicate, representative) pairs, in input order. */
+  const std::vector<std::pair<std::uint32_t, std::uint32_t>>&
+  duplicates() const
+  {
+    return duplicates_;
+  }
+
+  /** \brief One cell incident to each point, kNone for merged duplicates.
+   * Computed on demand in O(cells) (not stored, to keep memory low). */
+  std::vector<std::uint32_t>
+  incidentCells() const;
+
+  /** \brief Convex-hull faces as (infinite cell, index of kInfinite); the hull
+   * face is the face of that cell opposite kInfinite, and the finite cell
+   * behind it is neighbor(cell, index). */
+  std::vector<std::pair<std::uint32_t, int>>
+  hullFaces() const;
+
+  /** \brief Hull face of infinite cell \a c as vertex ids, ordered so that its
+   * normal (right-hand rule) points out of the hull. */
+  void
+  hullTriangle(std::uint32_t c, std::uint32_t out[3]) const;
+
+  /** \brief The cells around edge (\a c, \a i, \a j) (the edge from vertex(c,i)
+   * to vertex(c,j)), in rotational order, starting with \a c. */
+  std::vector<std::uint32_t>
+  cellsAroundEdge(std::uint32_t c, int i, int j) const;
+
+  /**
+   * \brief Check every invariant; on failure put a reason in \a why.
+   *
+   * Checked: vertex ids in range and no repeated vertex in a cell; positive
+   * orientation of every finite cell (exact); neighbour symmetry and shared
+   * faces; the local empty-sphere property across every face with the
+   * symbolic perturbation (which implies the global one); Euler's relation
+   * V - E + F - C = 0 for the triangulation of the 3-sphere; the hull is a
+   * closed 2-manifold with Euler characteristic 2; every distinct input point
+   * is a vertex and every duplicate maps to an equal vertex.
+   */
+  bool
+  validate(std::string* why = nullptr) const;
+
+  /** \brief Bytes held by this object (allocated capacity of every array). */
+  std::size_t
+  memoryBytes() const;
+
+  /** \brief Number of exact (non-filtered) predicate evaluations is not
+   * tracked; this is the number of point-location walk steps of the last
+   * build, for benchmarks. */
+  std::uint64_t
+  walkSteps() const
+  {
+    return walk_steps_;
+  }
+
+private:
+  friend class DelaunayBuilder;
+
+  std::vector<double> coords_;             // 3 per input point
+  std::vector<std::uint32_t> cell_vertex_; // 4 per cell
+  std::vector<std::uint32_t> cell_adj_;    // 4 per cell: neighbour << 2 | mirror index
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> duplicates_;
+  std::size_t num_vertices_ = 0;
+  std::uint64_t walk_steps_ = 0;
+  DelaunayStatus status_;
+};
+
+} // namespace pcl_gamma

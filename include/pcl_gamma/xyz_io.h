@@ -1,0 +1,30 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace pcl_gamma
+{
+
+/**
+ * \brief Read a plain-text point file: one point per line, the first three
+ * numbers of a line are x y z (further columns, e.g. normals, are ignored);
+ * blank lines and lines starting with '#' are skipped.
+ *
+ * Numbers are parsed with strtod, so "nan" and "inf" are read as such (the
+ * caller decides what to do with them). Returns false and sets \a error on a
+ * missing file or a malformed line; \a xyz then is empty.
+ */
+bool
+readXyz(const std::string& path, std::vector<double>& xyz, std::string* error = nullptr);
+
+/** \brief Write points as "x y z" lines with 17 significant digits, so that
+ * reading the file back gives the same doubles. */
+bool
+writeXyz(const std::string& path, const std::vector<double>& xyz, std::string* error = nullptr);
+
+} // namespace pcl_gamma

@@ -1,0 +1,135 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+// pcl_gamma_delaunay [INPUT] [OUTPUT.ply]
+//
+// Builds the exact 3D Delaunay tetrahedrization of a point cloud (.pcd, .ply
+// or .xyz), prints a summary and writes its convex hull as a PLY mesh. With
+// no arguments it uses the bundled sample, test/data/bunny.pcd, and writes
+// bunny_hull.ply in the working directory. (Until the constriction lands this
+// is the project's main job; the hull is what the constriction starts from.)
+
+#include <pcl_gamma/delaunay3d.h>
+#include <pcl_gamma/xyz_io.h>
+
+#include <pcl/PolygonMesh.h>
+#include <pcl/conversions.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/io/ply_io.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+bool
+endsWith(const std::string& s, const std::string& suffix)
+{
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+/** Loads finite points as x,y,z triples; returns false with a message. */
+bool
+loadPoints(const std::string& path, std::vector<double>& xyz, std::size_t& skipped,
+           std::string& error)
+{
+  skipped = 0;
+  std::vector<double> raw;
+  if (endsWith(path, ".xyz") || endsWith(path, ".txt")) {
+    if (!pcl_gamma::readXyz(path, raw, &error))
+      return false;
+  }
+  else if (endsWith(path, ".pcd") || endsWith(path, ".ply")) {
+    pcl::PointCloud<pcl::PointXYZ> cloud;
+    const int rc = endsWith(path, ".pcd") ? pcl::io::loadPCDFile(path, cloud)
+                                          : pcl::io::loadPLYFile(path, cloud);
+    if (rc < 0) {
+      error = "cannot read point cloud '" + path + "'";
+      return false;
+    }
+    for (const auto& p : cloud.points)
+      raw.insert(raw.end(), {double(p.x), double(p.y), double(p.z)});
+  }
+  else {
+    error = "unknown input extension of '" + path + "' (expected .pcd, .ply or .xyz)";
+    return false;
+  }
+  for (std::size_t i = 0; i + 2 < raw.size(); i += 3) {
+    if (std::isfinite(raw[i]) && std::isfinite(raw[i + 1]) && std::isfinite(raw[i + 2]))
+      xyz.insert(xyz.end(), {raw[i], raw[i + 1], raw[i + 2]});
+    else
+      ++skipped;
+  }
+  return true;
+}
+
+bool
+writeHull(const pcl_gamma::Delaunay3D& dt, const std::string& path)
+{
+  pcl::PointCloud<pcl::PointXYZ> vertices;
+  for (std::size_t i = 0; i < dt.numPoints(); ++i) {
+    const double* p = dt.point(static_cast<std::uint32_t>(i));
+    vertices.push_back(pcl::PointXYZ(float(p[0]), float(p[1]), float(p[2])));
+  }
+  pcl::PolygonMesh mesh;
+  pcl::toPCLPointCloud2(vertices, mesh.cloud);
+  for (const auto& face : dt.hullFaces()) {
+    std::uint32_t t[3];
+    dt.hullTriangle(face.first, t);
+    pcl::Vertices polygon;
+    polygon.vertices.assign(t, t + 3);
+    mesh.polygons.push_back(polygon);
+  }
+  return pcl::io::savePLYFile(path, mesh) == 0;
+}
+
+} // namespace
+
+int
+main(int argc, char** argv)
+{
+  if (argc > 1 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help")) {
+    std::printf("usage: %s [INPUT.pcd|.ply|.xyz] [OUTPUT.ply]\n"
+                "Exact 3D Delaunay tetrahedrization; writes the convex hull as a mesh.\n"
+                "Without arguments: the bundled sample bunny.pcd -> bunny_hull.ply\n",
+                argv[0]);
+    return 0;
+  }
+  const std::string input = argc > 1 ? argv[1] : PCL_GAMMA_SAMPLE_CLOUD;
+  const std::string output = argc > 2 ? argv[2] : "bunny_hull.ply";
+
+  std::vector<double> xyz;
+  std::size_t skipped = 0;
+  std::string error;
+  if (!loadPoints(input, xyz, skipped, error)) {
+    std::fprintf(stderr, "error: %s\n", error.c_str());
+    return 1;
+  }
+  pcl_gamma::Delaunay3D dt;
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool ok = dt.build(xyz);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!ok) {
+    std::fprintf(stderr, "error: %s: %s\n", input.c_str(), dt.status().message.c_str());
+    return 1;
+  }
+  if (!writeHull(dt, output)) {
+    std::fprintf(stderr, "error: cannot write '%s'\n", output.c_str());
+    return 1;
+  }
+  std::printf("%s: %zu points, %zu non-finite skipped, %zu duplicates merged, "
+              "%zu tetrahedra, %zu hull faces, %.3f s\n",
+              input.c_str(), dt.numPoints(), skipped, dt.status().duplicates,
+              dt.numFiniteCells(), dt.numHullFaces(), seconds);
+  std::printf("wrote the convex hull mesh to %s (view it with: pcl_viewer %s)\n", output.c_str(),
+              output.c_str());
+  return 0;
+}

@@ -1,0 +1,114 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include "spatial_sort.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace pcl_gamma
+{
+namespace detail
+{
+
+std::uint64_t
+hilbertKey3(std::uint32_t x, std::uint32_t y, std::uint32_t z)
+{
+  constexpr int kBits = 21;
+  std::uint32_t X[3] = {x, y, z};
+  // Skilling's transform from axes to the "transposed" Hilbert index: undo the
+  // excess work of the reflections and exchanges from the top bit down...
+  for (std::uint32_t q = 1u << (kBits - 1); q > 1; q >>= 1) {
+    const std::uint32_t p = q - 1;
+    for (int i = 0; i < 3; ++i) {
+      if (X[i] & q) {
+        X[0] ^= p;
+      }
+      else {
+        const std::uint32_t t = (X[0] ^ X[i]) & p;
+        X[0] ^= t;
+        X[i] ^= t;
+      }
+    }
+  }
+  // ...then Gray-encode.
+  X[1] ^= X[0];
+  X[2] ^= X[1];
+  std::uint32_t t = 0;
+  for (std::uint32_t q = 1u << (kBits - 1); q > 1; q >>= 1)
+    if (X[2] & q)
+      t ^= q - 1;
+  for (std::uint32_t& v : X)
+    v ^= t;
+  // Interleave: bit b of X[0], X[1], X[2] from the top.
+  std::uint64_t key = 0;
+  for (int b = kBits - 1; b >= 0; --b)
+    for (int i = 0; i < 3; ++i)
+      key = (key << 1) | ((X[i] >> b) & 1u);
+  return key;
+}
+
+namespace
+{
+
+std::uint64_t
+splitMix64(std::uint64_t& state)
+{
+  std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+} // namespace
+
+std::vector<std::uint32_t>
+brioHilbertOrder(const double* xyz, std::size_t n, std::uint64_t seed)
+{
+  std::vector<std::uint32_t> order(n);
+  if (n == 0)
+    return order;
+  double lo[3], hi[3];
+  for (int j = 0; j < 3; ++j)
+    lo[j] = hi[j] = xyz[j];
+  for (std::size_t i = 0; i < n; ++i)
+    for (int j = 0; j < 3; ++j) {
+      lo[j] = std::min(lo[j], xyz[3 * i + j]);
+      hi[j] = std::max(hi[j], xyz[3 * i + j]);
+    }
+  // One scale for all axes keeps the curve's cells cubic.
+  double extent = 0.0;
+  for (int j = 0; j < 3; ++j)
+    extent = std::max(extent, hi[j] - lo[j]);
+  const double scale = extent > 0.0 && std::isfinite(extent) ? 2097151.0 / extent : 0.0;
+
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t q[3];
+    for (int j = 0; j < 3; ++j) {
+      const double s = (xyz[3 * i + j] - lo[j]) * scale;
+      q[j] = s > 0.0 ? static_cast<std::uint32_t>(std::min(s, 2097151.0)) : 0u;
+    }
+    keyed[i] = {hilbertKey3(q[0], q[1], q[2]), static_cast<std::uint32_t>(i)};
+  }
+  // Random permutation (Fisher-Yates), then rounds of geometrically growing
+  // size, from the small first round to the last one holding 7/8 of the
+  // points; each round is sorted along the curve.
+  std::uint64_t state = seed;
+  for (std::size_t i = n - 1; i > 0; --i)
+    std::swap(keyed[i], keyed[splitMix64(state) % (i + 1)]);
+  std::size_t end = n;
+  while (end > 0) {
+    const std::size_t begin = end > 1000 ? end / 8 : 0;
+    std::sort(keyed.begin() + begin, keyed.begin() + end);
+    end = begin;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    order[i] = keyed[i].second;
+  return order;
+}
+
+} // namespace detail
+} // namespace pcl_gamma

@@ -1,0 +1,31 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace pcl_gamma
+{
+namespace detail
+{
+
+/** Key of a point with 21-bit quantised coordinates on the 3D Hilbert curve
+ * (Skilling 2004, "Programming the Hilbert curve"). */
+std::uint64_t
+hilbertKey3(std::uint32_t x, std::uint32_t y, std::uint32_t z);
+
+/**
+ * An insertion order for incremental Delaunay: a biased randomized insertion
+ * order (BRIO, Amenta, Choi & Rote 2003) whose rounds are each sorted along a
+ * Hilbert curve, so that consecutive points are close (short walks) while the
+ * rounds keep the randomized bound on the work. Deterministic for a seed.
+ */
+std::vector<std::uint32_t>
+brioHilbertOrder(const double* xyz, std::size_t n, std::uint64_t seed = 0x9e3779b97f4a7c15ull);
+
+} // namespace detail
+} // namespace pcl_gamma
