@@ -46,8 +46,9 @@ target_include_directories(pcl_gamma PUBLIC
 target_link_libraries(pcl_gamma PRIVATE Boost::headers)
 target_compile_options(pcl_gamma PRIVATE ${PCL_GAMMA_WARNINGS})
 # The filters' error bounds assume every operation is rounded on its own: a
-# fused multiply-add would break them (Shewchuk 1997, section 2).
-set_source_files_properties(src/predicates.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# fused multiply-add would break them (Shewchuk 1997, section 2). The filters
+# are inlined into the Delaunay code, so this holds for the whole library.
+target_compile_options(pcl_gamma PRIVATE -ffp-contract=off)
 set_target_properties(pcl_gamma PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   CXX_VISIBILITY_PRESET default)

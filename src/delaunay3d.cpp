@@ -3,9 +3,9 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 // Incremental Bowyer-Watson construction of the 3D Delaunay tetrahedrization.
-// Geometry is left to the exact predicates (predicates.cpp); this file only
-// does combinatorics on flat arrays. The structure's queries and validate()
-// are in delaunay3d_queries.cpp.
+// Geometry is left to the exact predicates (delaunay3d_conflict.h); this file
+// only does combinatorics on the flat cell array. The structure's queries and
+// validate() are in delaunay3d_queries.cpp.
 
 #include <pcl_gamma/delaunay3d.h>
 #include <pcl_gamma/predicates.h>
@@ -21,13 +21,23 @@
 namespace pcl_gamma
 {
 
+namespace
+{
+
+constexpr std::uint32_t kInf = Delaunay3D::kInfinite;
+constexpr std::uint32_t kMark = 0x80000000u;    // in conflict: flag on vertex 0 of a cell
+constexpr std::uint32_t kChecked = 0x80000000u; // tested, not in conflict: on vertex 1
+constexpr std::uint32_t kDead = 0xffffffffu; // vertex 0 of a freed cell
+
+} // namespace
+
 /** Does the work of Delaunay3D::build(); its scratch arrays live only as long
  * as the build. */
 class DelaunayBuilder
 {
 public:
   explicit DelaunayBuilder(Delaunay3D& t)
-  : t_(t), V_(t.cell_vertex_), A_(t.cell_adj_), conflict_(t.coords_.data(), t.numPoints())
+  : t_(t), cells_(t.cells_), conflict_(t.coords_.data(), t.numPoints())
   {}
 
   bool
@@ -39,8 +49,7 @@ private:
   {
     t_.status_.code = code;
     t_.status_.message = message;
-    V_.clear();
-    A_.clear();
+    cells_.clear();
     return false;
   }
   const double*
@@ -54,6 +63,11 @@ private:
     const double *p = pt(a), *q = pt(b);
     return p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
   }
+  std::uint32_t*
+  cell(std::uint32_t c)
+  {
+    return &cells_[8 * std::size_t(c)];
+  }
   std::uint32_t
   addCell()
   {
@@ -62,15 +76,17 @@ private:
       free_.pop_back();
       return c;
     }
-    V_.resize(V_.size() + 4);
-    A_.resize(A_.size() + 4);
-    return static_cast<std::uint32_t>(V_.size() / 4 - 1);
+    if (8 * (num_cells_ + 1) > cells_.size()) {
+      // Grow by 1/8 rather than doubling: memory per point is a goal.
+      cells_.resize(cells_.size() + cells_.size() / 8 + 8 * 64);
+    }
+    return static_cast<std::uint32_t>(num_cells_++);
   }
   void
   link(std::uint32_t c, int i, std::uint32_t n, int j)
   {
-    A_[4 * std::size_t(c) + i] = (n << 2) | std::uint32_t(j);
-    A_[4 * std::size_t(n) + j] = (c << 2) | std::uint32_t(i);
+    cell(c)[4 + i] = (n << 2) | std::uint32_t(j);
+    cell(n)[4 + j] = (c << 2) | std::uint32_t(i);
   }
   bool
   startTetrahedron(std::vector<std::uint32_t>& order);
@@ -81,7 +97,7 @@ private:
   void
   compact();
   void
-  mergeDuplicate(std::uint32_t p, std::uint32_t cell, int j);
+  mergeDuplicate(std::uint32_t p, std::uint32_t located, int j);
   std::uint32_t
   randomFace()
   {
@@ -94,8 +110,8 @@ private:
   }
 
   Delaunay3D& t_;
-  std::vector<std::uint32_t>& V_;
-  std::vector<std::uint32_t>& A_;
+  Delaunay3D::BigArray<std::uint32_t>& cells_;
+  std::size_t num_cells_ = 0;
   detail::ConflictTest conflict_;
   std::uint64_t rng_ = 0x2545f4914f6cdd1dull;
   std::uint32_t hint_ = 0;
@@ -107,7 +123,7 @@ private:
     std::uint32_t outer;
     int i;
   };
-  std::vector<std::uint32_t> conflicts_, stack_, free_;
+  std::vector<std::uint32_t> conflicts_, stack_, free_, checked_;
   std::vector<BoundaryFace> boundary_;
   struct EdgeSlot
   {
@@ -119,14 +135,6 @@ private:
   std::uint32_t stamp_ = 0;
   std::unordered_map<std::uint32_t, std::uint32_t> relabeled_; // vertex -> earlier duplicate
 };
-
-namespace
-{
-
-constexpr std::uint32_t kInf = Delaunay3D::kInfinite;
-constexpr std::uint32_t kMark = 0x80000000u; // conflict flag on vertex 0 of a cell
-
-} // namespace
 
 bool
 DelaunayBuilder::startTetrahedron(std::vector<std::uint32_t>& order)
@@ -168,13 +176,12 @@ DelaunayBuilder::startTetrahedron(std::vector<std::uint32_t>& order)
   // cell 0 with vertex i replaced by kInf and two others swapped, so that kInf
   // acts as a point beyond the face (positive orientation).
   const std::uint32_t c0 = addCell();
-  std::memcpy(&V_[4 * c0], v, sizeof v);
+  std::memcpy(cell(c0), v, sizeof v);
   for (int i = 0; i < 4; ++i) {
-    const std::uint32_t c = addCell();
     std::uint32_t w[4] = {v[0], v[1], v[2], v[3]};
     w[i] = kInf;
     std::swap(w[(i + 1) % 4], w[(i + 2) % 4]);
-    std::memcpy(&V_[4 * std::size_t(c)], w, sizeof w);
+    std::memcpy(cell(addCell()), w, sizeof w);
   }
   // Adjacency of the five cells by matching faces (each face is a vertex set).
   for (std::uint32_t c = 0; c < 5; ++c)
@@ -184,7 +191,7 @@ DelaunayBuilder::startTetrahedron(std::vector<std::uint32_t>& order)
           int shared = 0;
           for (int a = 0; a < 4; ++a)
             for (int b = 0; b < 4; ++b)
-              shared += a != i && b != j && V_[4 * c + a] == V_[4 * d + b];
+              shared += a != i && b != j && cell(c)[a] == cell(d)[b];
           if (shared == 3)
             link(c, i, d, j);
         }
@@ -196,16 +203,14 @@ std::uint32_t
 DelaunayBuilder::locate(std::uint32_t p, std::uint32_t start)
 {
   std::uint32_t c = start;
-  {
-    const int k = t_.infiniteIndex(c);
-    if (k >= 0)
-      c = A_[4 * std::size_t(c) + k] >> 2;
-  }
+  for (int i = 0; i < 4; ++i)
+    if (cell(c)[i] == kInf)
+      c = cell(c)[4 + i] >> 2; // start from the finite cell behind the hull face
   std::uint32_t previous = Delaunay3D::kNone;
   const double* q = pt(p);
   for (;;) {
     ++t_.walk_steps_;
-    const std::uint32_t* v = &V_[4 * std::size_t(c)];
+    const std::uint32_t* v = cell(c);
     if (v[0] == kInf || v[1] == kInf || v[2] == kInf || v[3] == kInf)
       return c; // entered through its hull face: p is beyond it
     const double* x[4] = {pt(v[0]), pt(v[1]), pt(v[2]), pt(v[3])};
@@ -213,7 +218,7 @@ DelaunayBuilder::locate(std::uint32_t p, std::uint32_t start)
     bool moved = false;
     for (std::uint32_t k = 0; k < 4; ++k) {
       const std::uint32_t i = (r + k) & 3u;
-      const std::uint32_t n = A_[4 * std::size_t(c) + i] >> 2;
+      const std::uint32_t n = v[4 + i] >> 2;
       if (n == previous)
         continue; // p is on our side of the face we came through
       const double* save = x[i];
@@ -240,26 +245,35 @@ DelaunayBuilder::insert(std::uint32_t p, std::uint32_t located)
   conflicts_.clear();
   boundary_.clear();
   stack_.clear();
-  V_[4 * std::size_t(located)] |= kMark;
+  cell(located)[0] |= kMark;
   conflicts_.push_back(located);
   stack_.push_back(located);
   while (!stack_.empty()) {
     const std::uint32_t c = stack_.back();
     stack_.pop_back();
     for (int i = 0; i < 4; ++i) {
-      const std::uint32_t adj = A_[4 * std::size_t(c) + i];
+      const std::uint32_t adj = cell(c)[4 + i];
       const std::uint32_t n = adj >> 2;
-      if (V_[4 * std::size_t(n)] & kMark)
+      std::uint32_t* nv = cell(n);
+      if (nv[0] & kMark)
         continue;
-      if (conflict_.inConflict(&V_[4 * std::size_t(n)], p)) {
-        V_[4 * std::size_t(n)] |= kMark;
-        conflicts_.push_back(n);
-        stack_.push_back(n);
+      if (!(nv[1] & kChecked)) {
+        if (conflict_.inConflict(nv, p)) {
+          nv[0] |= kMark;
+          conflicts_.push_back(n);
+          stack_.push_back(n);
+          continue;
+        }
+        nv[1] |= kChecked; // not in conflict: do not test it again via another face
+        checked_.push_back(n);
       }
-      else {
+      {
         BoundaryFace f;
-        for (int j = 0; j < 4; ++j)
-          f.v[j] = V_[4 * std::size_t(c) + j] & ~kMark;
+        const std::uint32_t* cv = cell(c);
+        f.v[0] = cv[0] & ~kMark;
+        f.v[1] = cv[1];
+        f.v[2] = cv[2];
+        f.v[3] = cv[3];
         f.v[i] = p;
         f.outer = adj;
         f.i = i;
@@ -268,17 +282,20 @@ DelaunayBuilder::insert(std::uint32_t p, std::uint32_t located)
     }
   }
 
-  // 2. One new cell per boundary face, joining it to p. A cavity that is a
-  //    ball has more boundary faces than cells, so conflict slots are reused
-  //    first and the rest appended.
+  for (const std::uint32_t c : checked_)
+    cell(c)[1] &= ~kChecked;
+  checked_.clear();
+
+  // 2. One new cell per boundary face, joining it to p; the conflict slots
+  //    are reused first.
   const std::size_t nb = boundary_.size();
   std::size_t table = 16;
   while (table < 4 * nb)
     table <<= 1;
+  // Only the first `table` slots are used, so a small cavity stays in cache
+  // even after a large one grew the array.
   if (edges_.size() < table)
-    edges_.assign(table, EdgeSlot{0, 0, 0});
-  else
-    table = edges_.size();
+    edges_.resize(table, EdgeSlot{0, 0, 0});
   if (++stamp_ == 0) { // stamps wrapped: forget every slot
     std::fill(edges_.begin(), edges_.end(), EdgeSlot{0, 0, 0});
     stamp_ = 1;
@@ -289,20 +306,21 @@ DelaunayBuilder::insert(std::uint32_t p, std::uint32_t located)
   for (std::size_t b = 0; b < nb; ++b) {
     const BoundaryFace& f = boundary_[b];
     const std::uint32_t nc = b < conflicts_.size() ? conflicts_[b] : addCell();
-    std::memcpy(&V_[4 * std::size_t(nc)], f.v, sizeof f.v);
+    std::memcpy(cell(nc), f.v, sizeof f.v);
     link(nc, f.i, f.outer >> 2, int(f.outer & 3u));
     // Faces of nc through p: face k contains p and the edge of the boundary
     // face without vertex k; new cells sharing that edge are neighbours.
     for (int k = 0; k < 4; ++k) {
       if (k == f.i)
         continue;
-      std::uint32_t e0 = Delaunay3D::kNone, e1 = Delaunay3D::kNone;
+      std::uint32_t e[2];
+      int m = 0;
       for (int j = 0; j < 4; ++j)
         if (j != k && j != f.i)
-          (e0 == Delaunay3D::kNone ? e0 : e1) = f.v[j];
-      if (e0 > e1)
-        std::swap(e0, e1);
-      const std::uint64_t key = (std::uint64_t(e0) << 32) | e1;
+          e[m++] = f.v[j];
+      if (e[0] > e[1])
+        std::swap(e[0], e[1]);
+      const std::uint64_t key = (std::uint64_t(e[0]) << 32) | e[1];
       std::uint64_t h = (key * 0x9e3779b97f4a7c15ull) >> 40;
       for (;; ++h) {
         EdgeSlot& s = edges_[h & mask];
@@ -322,7 +340,7 @@ DelaunayBuilder::insert(std::uint32_t p, std::uint32_t located)
   // A cavity with many interior edges can have more cells than faces on its
   // boundary (rare, near co-spherical input): free the spare slots.
   for (std::size_t b = nb; b < conflicts_.size(); ++b) {
-    std::memset(&V_[4 * std::size_t(conflicts_[b])], 0xff, 4 * sizeof(std::uint32_t));
+    cell(conflicts_[b])[0] = kDead;
     free_.push_back(conflicts_[b]);
   }
   hint_ = last;
@@ -333,34 +351,37 @@ DelaunayBuilder::compact()
 {
   // Fill each free slot with the last live cell and fix the back pointers.
   std::sort(free_.begin(), free_.end());
-  std::size_t live_end = V_.size() / 4;
-  auto dead = [&](std::size_t c) { return V_[4 * c] == 0xffffffffu; };
+  std::size_t live_end = num_cells_;
+  auto dead = [&](std::size_t c) { return cells_[8 * c] == kDead; };
   for (const std::uint32_t f : free_) {
     while (live_end > 0 && dead(live_end - 1))
       --live_end;
     if (f >= live_end)
       break;
     const std::uint32_t from = static_cast<std::uint32_t>(live_end - 1);
-    std::memcpy(&V_[4 * std::size_t(f)], &V_[4 * std::size_t(from)], 4 * sizeof(std::uint32_t));
-    std::memcpy(&A_[4 * std::size_t(f)], &A_[4 * std::size_t(from)], 4 * sizeof(std::uint32_t));
-    std::memset(&V_[4 * std::size_t(from)], 0xff, 4 * sizeof(std::uint32_t));
+    std::memcpy(cell(f), cell(from), 8 * sizeof(std::uint32_t));
+    cell(from)[0] = kDead;
     for (int i = 0; i < 4; ++i) {
-      const std::uint32_t adj = A_[4 * std::size_t(f) + i];
-      A_[4 * std::size_t(adj >> 2) + (adj & 3u)] = (f << 2) | std::uint32_t(i);
+      const std::uint32_t adj = cell(f)[4 + i];
+      cell(adj >> 2)[4 + (adj & 3u)] = (f << 2) | std::uint32_t(i);
     }
     --live_end;
   }
   while (live_end > 0 && dead(live_end - 1))
     --live_end;
-  V_.resize(4 * live_end);
-  A_.resize(4 * live_end);
+  num_cells_ = live_end;
   free_.clear();
+  cells_.resize(8 * num_cells_);
+  // Trimming copies the array: worth it only when much is unused (surface
+  // samples have about 6 cells per point, uniform volumes 6.8).
+  if (cells_.capacity() > cells_.size() + cells_.size() / 16)
+    cells_.shrink_to_fit();
 }
 
 void
-DelaunayBuilder::mergeDuplicate(std::uint32_t p, std::uint32_t cell, int j)
+DelaunayBuilder::mergeDuplicate(std::uint32_t p, std::uint32_t located, int j)
 {
-  const std::uint32_t v = V_[4 * std::size_t(cell) + j];
+  const std::uint32_t v = cell(located)[j];
   if (p > v) {
     t_.duplicates_.emplace_back(p, v);
     return;
@@ -371,30 +392,28 @@ DelaunayBuilder::mergeDuplicate(std::uint32_t p, std::uint32_t cell, int j)
   // tetrahedrization Delaunay. Walk the star of v through faces containing v.
   t_.duplicates_.emplace_back(v, p);
   relabeled_[v] = p;
-  stack_.assign(1, cell);
-  conflicts_.assign(1, cell);
-  V_[4 * std::size_t(cell)] |= kMark;
+  stack_.assign(1, located);
+  conflicts_.assign(1, located);
+  cell(located)[0] |= kMark;
   while (!stack_.empty()) {
-    const std::uint32_t c = stack_.back();
+    std::uint32_t* cv = cell(stack_.back());
     stack_.pop_back();
+    for (int i = 0; i < 4; ++i)
+      if ((cv[i] & ~kMark) == v)
+        cv[i] = (cv[i] & kMark) | p;
     for (int i = 0; i < 4; ++i) {
-      std::uint32_t& w = V_[4 * std::size_t(c) + i];
-      if ((w & ~kMark) == v)
-        w = (w & kMark) | p;
-    }
-    for (int i = 0; i < 4; ++i) {
-      if ((V_[4 * std::size_t(c) + i] & ~kMark) == p)
+      if ((cv[i] & ~kMark) == p)
         continue; // the face opposite v's position does not contain it
-      const std::uint32_t n = A_[4 * std::size_t(c) + i] >> 2;
-      if (V_[4 * std::size_t(n)] & kMark)
+      const std::uint32_t n = cv[4 + i] >> 2;
+      if (cell(n)[0] & kMark)
         continue;
-      V_[4 * std::size_t(n)] |= kMark;
+      cell(n)[0] |= kMark;
       conflicts_.push_back(n);
       stack_.push_back(n);
     }
   }
   for (const std::uint32_t c : conflicts_)
-    V_[4 * std::size_t(c)] &= ~kMark;
+    cell(c)[0] &= ~kMark;
 }
 
 bool
@@ -415,16 +434,15 @@ DelaunayBuilder::run()
                 "at most " + std::to_string(Delaunay3D::kMaxPoints) + " points are supported");
 
   std::vector<std::uint32_t> order = detail::brioHilbertOrder(xyz, n);
-  // About 6.8 cells per point for uniform points (24 pi^2 / 35): reserve a
-  // little less, growth handles the rest.
-  V_.reserve(4 * (n * 13 / 2 + 64));
-  A_.reserve(4 * (n * 13 / 2 + 64));
+  // Uniform points give about 6.8 cells per point (24 pi^2 / 35 finite ones,
+  // plus the hull); surface samples fewer. Reserve that, trim at the end.
+  cells_.resize(8 * (n * 68 / 10 + 64));
   if (!startTetrahedron(order))
     return false;
   std::size_t inserted = 4;
   for (const std::uint32_t p : order) {
     const std::uint32_t c = locate(p, hint_);
-    const std::uint32_t* v = &V_[4 * std::size_t(c)];
+    const std::uint32_t* v = cell(c);
     int same = -1;
     if (v[0] != kInf && v[1] != kInf && v[2] != kInf && v[3] != kInf)
       for (int j = 0; j < 4 && same < 0; ++j)
@@ -445,8 +463,6 @@ DelaunayBuilder::run()
   std::sort(t_.duplicates_.begin(), t_.duplicates_.end());
   t_.num_vertices_ = inserted;
   t_.status_.duplicates = t_.duplicates_.size();
-  if (inserted < 4)
-    return fail(DelaunayStatus::Code::TooFewPoints, "fewer than 4 distinct points");
   t_.status_.code = DelaunayStatus::Code::Ok;
   t_.status_.message.clear();
   return true;
@@ -457,8 +473,7 @@ Delaunay3D::build(const double* xyz, std::size_t n)
 {
   coords_.assign(xyz, xyz + 3 * n);
   coords_.shrink_to_fit();
-  cell_vertex_.clear();
-  cell_adj_.clear();
+  cells_.clear();
   duplicates_.clear();
   num_vertices_ = 0;
   walk_steps_ = 0;

@@ -45,7 +45,7 @@ public:
 
   /**
    * Is point p in conflict with the cell whose vertices are v[0..3] (the top
-   * bit of v[0] may carry a mark and is ignored)?
+   * bits of v[0] and v[1] may carry marks and are ignored)?
    * Finite cell: p is inside the circumsphere, ties broken by the
    * lexicographic perturbation. Infinite cell: p is strictly beyond its hull
    * face, or in the face's plane and inside its (perturbed) circumcircle,
@@ -55,7 +55,7 @@ public:
   bool
   inConflict(const std::uint32_t* v, std::uint32_t p) const
   {
-    const std::uint32_t w[4] = {v[0] & 0x7fffffffu, v[1], v[2], v[3]};
+    const std::uint32_t w[4] = {v[0] & 0x7fffffffu, v[1] & 0x7fffffffu, v[2], v[3]};
     int inf = -1;
     for (int i = 0; i < 4; ++i)
       if (w[i] == Delaunay3D::kInfinite)
@@ -67,7 +67,7 @@ public:
                               : predicates::insphere(a, b, c, d, q);
       if (s != 0)
         return s > 0;
-      return predicates::inspherePerturbedLex(a, b, c, d, q) > 0;
+      return predicates::detail::insphereTieBreakLex(a, b, c, d, q) > 0;
     }
     const double* x[4];
     for (int i = 0; i < 4; ++i)

@@ -42,7 +42,7 @@ Delaunay3D::infiniteIndex(std::uint32_t c) const
 int
 Delaunay3D::indexOf(std::uint32_t c, std::uint32_t v) const
 {
-  const std::uint32_t* w = &cell_vertex_[4 * std::size_t(c)];
+  const std::uint32_t* w = &cells_[8 * std::size_t(c)];
   for (int i = 0; i < 4; ++i)
     if (w[i] == v)
       return i;
@@ -118,8 +118,7 @@ std::size_t
 Delaunay3D::memoryBytes() const
 {
   return sizeof(*this) + coords_.capacity() * sizeof(double) +
-         cell_vertex_.capacity() * sizeof(std::uint32_t) +
-         cell_adj_.capacity() * sizeof(std::uint32_t) +
+         cells_.capacity() * sizeof(std::uint32_t) +
          duplicates_.capacity() * sizeof(duplicates_[0]) + status_.message.capacity();
 }
 
@@ -135,8 +134,8 @@ Delaunay3D::validate(std::string* why) const
     return failure("not built: " + status_.message);
   const std::size_t nc = numCells();
   const std::size_t np = numPoints();
-  if (cell_adj_.size() != cell_vertex_.size())
-    return failure("vertex and adjacency arrays differ in size");
+  if (cells_.size() % 8 != 0)
+    return failure("cell array size is not a multiple of 8");
   detail::ConflictTest test(coords_.data(), np);
 
   std::vector<char> is_vertex(np, 0);
@@ -182,7 +181,7 @@ Delaunay3D::validate(std::string* why) const
       // Local Delaunay: the opposite vertex is not in conflict with c. Across
       // every face this implies the global empty-sphere property.
       const std::uint32_t q = vertex(n, j);
-      if (q != kInfinite && test.inConflict(&cell_vertex_[4 * std::size_t(c)], q))
+      if (q != kInfinite && test.inConflict(&cells_[8 * std::size_t(c)], q))
         return failure(where.str() + "vertex " + std::to_string(q) +
                        " of a neighbour is inside the circumsphere");
       for (int a = i + 1; a < 4; ++a) {

@@ -36,27 +36,9 @@ using pcl_gamma::detail::Expansion;
 using BigInt = boost::multiprecision::number<boost::multiprecision::cpp_int_backend<>,
                                              boost::multiprecision::et_off>;
 
-// Error bounds of the filters: Shewchuk 1997, "Adaptive Precision
-// Floating-Point Arithmetic and Fast Robust Geometric Predicates", §4.2-4.4
-// (ccwerrboundA, o3derrboundA, iccerrboundA, isperrboundA). Each bounds the
-// absolute error of the floating-point determinant, evaluated in exactly the
-// order used below, by the constant times the permanent (the same expression
-// with every term replaced by its absolute value), when no operation
-// overflows or underflows. eps = 2^-53, the unit roundoff of round-to-nearest.
-constexpr double kEps = 0x1p-53;
-constexpr double kOrient2dBound = (3.0 + 16.0 * kEps) * kEps;
-constexpr double kOrient3dBound = (7.0 + 56.0 * kEps) * kEps;
-constexpr double kIncircleBound = (10.0 + 96.0 * kEps) * kEps;
-constexpr double kInsphereBound = (16.0 + 224.0 * kEps) * kEps;
+using filters::kUndecided;
+using filters::signOf;
 
-// Filter result meaning "could not decide".
-constexpr int kUndecided = 2;
-
-inline int
-signOf(double x)
-{
-  return (x > 0.0) - (x < 0.0);
-}
 template <int N>
 inline int
 signOf(const Expansion<N>& x)
@@ -138,6 +120,42 @@ differences(const double* const (&pts)[K], const double* pivot, double (&head)[K
     }
   return exact;
 }
+
+/** True when the exact differences h are integer multiples of one power of
+ * two q with every |h| / q < bound. For bounds chosen per determinant (see the
+ * callers) every intermediate value is then an integer multiple of a power of
+ * q below 2^53, so plain double evaluation is exact: the common case of
+ * lattice input (grids, voxel centres) that ties exactly. */
+template <int K, int Dim>
+bool
+smallLattice(const double (&h)[K][Dim], double bound)
+{
+  double m = 0.0;
+  for (int k = 0; k < K; ++k)
+    for (int j = 0; j < Dim; ++j)
+      m = std::max(m, std::fabs(h[k][j]));
+  if (m == 0.0)
+    return true;
+  int e;
+  std::frexp(m, &e); // m < 2^e
+  const double inv_q = std::ldexp(bound, -e); // 1/q = bound / 2^e, a power of two
+  for (int k = 0; k < K; ++k)
+    for (int j = 0; j < Dim; ++j) {
+      const double x = h[k][j] * inv_q; // exact: scaling by a power of two
+      if (std::trunc(x) != x)
+        return false;
+    }
+  return true;
+}
+
+// Bounds for smallLattice: with |differences| < B (integers), the largest
+// partial sum of each determinant as written below is at most
+// orient2d 2B^2, orient3d 6B^3, incircle 12B^4, co-planar incircle 18B^4,
+// insphere 72B^5; each stays below 2^53 with these B.
+constexpr double kLatticeOrient2d = 0x1p25;
+constexpr double kLatticeOrient3d = 0x1p16;
+constexpr double kLatticeIncircle = 0x1p12;
+constexpr double kLatticeInsphere = 0x1p9;
 
 template <int K, int Dim>
 void
@@ -231,6 +249,8 @@ orient2dExactRaw(const double* a, const double* b, const double* c, ExactMethod 
   if (m == ExactMethod::Expansion && allModeratePoints<2, 2>(pts, c)) {
     double h[2][2], t[2][2];
     if (differences(pts, c, h, t)) {
+      if (smallLattice(h, kLatticeOrient2d))
+        return signOf(orient2dDet(h[0][0], h[0][1], h[1][0], h[1][1]));
       Expansion<1> e[2][2];
       toExpansion1(h, e);
       return signOf(orient2dDet(e[0][0], e[0][1], e[1][0], e[1][1]));
@@ -252,6 +272,8 @@ orient3dExactRaw(const double* a, const double* b, const double* c, const double
   if (m == ExactMethod::Expansion && allModeratePoints<3, 3>(pts, d)) {
     double h[3][3], t[3][3];
     if (differences(pts, d, h, t)) {
+      if (smallLattice(h, kLatticeOrient3d))
+        return signOf(orient3dDet(h[0], h[1], h[2]));
       Expansion<1> e[3][3];
       toExpansion1(h, e);
       return signOf(orient3dDet(e[0], e[1], e[2]));
@@ -283,6 +305,8 @@ incircleExactRaw(const double* a, const double* b, const double* c, const double
   if (m == ExactMethod::Expansion && allModeratePoints<3, 2>(pts, d)) {
     double h[3][2], t[3][2];
     if (differences(pts, d, h, t)) {
+      if (smallLattice(h, kLatticeIncircle))
+        return incircleSign(h);
       Expansion<1> e[3][2];
       toExpansion1(h, e);
       return incircleSign(e);
@@ -307,6 +331,8 @@ insphereExactRaw(const double* a, const double* b, const double* c, const double
     // stack; such inputs (rare: filter failed and differences inexact) use
     // big integers instead.
     if (differences(pts, e, h, t)) {
+      if (smallLattice(h, kLatticeInsphere))
+        return signOf(insphereDet(h[0], h[1], h[2], h[3]));
       Expansion<1> x[4][3];
       toExpansion1(h, x);
       return signOf(insphereDet(x[0], x[1], x[2], x[3]));
@@ -359,6 +385,8 @@ coplanarIncircleDetSign(const double* a, const double* b, const double* c, const
   if (m == ExactMethod::Expansion && allModeratePoints<3, 3>(pts, d)) {
     double h[3][3], t[3][3];
     if (differences(pts, d, h, t)) {
+      if (smallLattice(h, kLatticeIncircle))
+        return coplanarIncircleSign(h, axis);
       Expansion<1> x[3][3];
       toExpansion1(h, x);
       return coplanarIncircleSign(x, axis);
@@ -372,136 +400,25 @@ coplanarIncircleDetSign(const double* a, const double* b, const double* c, const
   return coplanarIncircleSign(x, axis);
 }
 
-// ---------------------------------------------------------------------------
-// Filters, in Shewchuk's sign convention. Each returns kUndecided when the
-// error bound does not separate the result from zero.
-
-inline int
-orient2dFilter(const double* a, const double* b, const double* c)
-{
-  const double detleft = (a[0] - c[0]) * (b[1] - c[1]);
-  const double detright = (a[1] - c[1]) * (b[0] - c[0]);
-  const double det = detleft - detright;
-  const double errbound = kOrient2dBound * (std::fabs(detleft) + std::fabs(detright));
-  if (det > errbound || -det > errbound)
-    return signOf(det);
-  return kUndecided;
-}
-
-inline int
-orient3dFilter(const double* a, const double* b, const double* c, const double* d)
-{
-  const double adx = a[0] - d[0], bdx = b[0] - d[0], cdx = c[0] - d[0];
-  const double ady = a[1] - d[1], bdy = b[1] - d[1], cdy = c[1] - d[1];
-  const double adz = a[2] - d[2], bdz = b[2] - d[2], cdz = c[2] - d[2];
-  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
-  const double cdxady = cdx * ady, adxcdy = adx * cdy;
-  const double adxbdy = adx * bdy, bdxady = bdx * ady;
-  const double det =
-      adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
-  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * std::fabs(adz) +
-                           (std::fabs(cdxady) + std::fabs(adxcdy)) * std::fabs(bdz) +
-                           (std::fabs(adxbdy) + std::fabs(bdxady)) * std::fabs(cdz);
-  const double errbound = kOrient3dBound * permanent;
-  if (det > errbound || -det > errbound)
-    return signOf(det);
-  return kUndecided;
-}
-
-inline int
-incircleFilter(const double* a, const double* b, const double* c, const double* d)
-{
-  const double adx = a[0] - d[0], bdx = b[0] - d[0], cdx = c[0] - d[0];
-  const double ady = a[1] - d[1], bdy = b[1] - d[1], cdy = c[1] - d[1];
-  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
-  const double cdxady = cdx * ady, adxcdy = adx * cdy;
-  const double adxbdy = adx * bdy, bdxady = bdx * ady;
-  const double alift = adx * adx + ady * ady;
-  const double blift = bdx * bdx + bdy * bdy;
-  const double clift = cdx * cdx + cdy * cdy;
-  const double det =
-      alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
-  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
-                           (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
-                           (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
-  const double errbound = kIncircleBound * permanent;
-  if (det > errbound || -det > errbound)
-    return signOf(det);
-  return kUndecided;
-}
-
-inline int
-insphereFilter(const double* a, const double* b, const double* c, const double* d,
-               const double* e)
-{
-  const double aex = a[0] - e[0], bex = b[0] - e[0], cex = c[0] - e[0], dex = d[0] - e[0];
-  const double aey = a[1] - e[1], bey = b[1] - e[1], cey = c[1] - e[1], dey = d[1] - e[1];
-  const double aez = a[2] - e[2], bez = b[2] - e[2], cez = c[2] - e[2], dez = d[2] - e[2];
-
-  const double aexbey = aex * bey, bexaey = bex * aey;
-  const double bexcey = bex * cey, cexbey = cex * bey;
-  const double cexdey = cex * dey, dexcey = dex * cey;
-  const double dexaey = dex * aey, aexdey = aex * dey;
-  const double aexcey = aex * cey, cexaey = cex * aey;
-  const double bexdey = bex * dey, dexbey = dex * bey;
-  const double ab = aexbey - bexaey, bc = bexcey - cexbey, cd = cexdey - dexcey;
-  const double da = dexaey - aexdey, ac = aexcey - cexaey, bd = bexdey - dexbey;
-
-  const double abc = aez * bc - bez * ac + cez * ab;
-  const double bcd = bez * cd - cez * bd + dez * bc;
-  const double cda = cez * da + dez * ac + aez * cd;
-  const double dab = dez * ab + aez * bd + bez * da;
-
-  const double alift = aex * aex + aey * aey + aez * aez;
-  const double blift = bex * bex + bey * bey + bez * bez;
-  const double clift = cex * cex + cey * cey + cez * cez;
-  const double dlift = dex * dex + dey * dey + dez * dez;
-
-  const double det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
-
-  const double az = std::fabs(aez), bz = std::fabs(bez), cz = std::fabs(cez),
-               dz = std::fabs(dez);
-  const double pab = std::fabs(aexbey) + std::fabs(bexaey);
-  const double pbc = std::fabs(bexcey) + std::fabs(cexbey);
-  const double pcd = std::fabs(cexdey) + std::fabs(dexcey);
-  const double pda = std::fabs(dexaey) + std::fabs(aexdey);
-  const double pac = std::fabs(aexcey) + std::fabs(cexaey);
-  const double pbd = std::fabs(bexdey) + std::fabs(dexbey);
-  const double permanent = (pcd * bz + pbd * cz + pbc * dz) * alift +
-                           (pda * cz + pac * dz + pcd * az) * blift +
-                           (pab * dz + pbd * az + pda * bz) * clift +
-                           (pbc * az + pac * bz + pab * cz) * dlift;
-  const double errbound = kInsphereBound * permanent;
-  if (det > errbound || -det > errbound)
-    return signOf(det);
-  return kUndecided;
-}
-
 } // namespace
 
 // ---------------------------------------------------------------------------
-// Internal entry points for pre-checked (moderate) input.
+// Exact stages behind the inline filters of predicates_internal.h.
 
 namespace detail
 {
 
 int
-orient3dModerate(const double* a, const double* b, const double* c, const double* d)
+orient3dExactShewchuk(const double* a, const double* b, const double* c, const double* d)
 {
-  const int s = orient3dFilter(a, b, c, d);
-  if (s != kUndecided)
-    return -s;
-  return -orient3dExactRaw(a, b, c, d, ExactMethod::Expansion);
+  return orient3dExactRaw(a, b, c, d, ExactMethod::Expansion);
 }
 
 int
-insphereModerate(const double* a, const double* b, const double* c, const double* d,
-                 const double* e)
+insphereExactShewchuk(const double* a, const double* b, const double* c, const double* d,
+                      const double* e)
 {
-  const int s = insphereFilter(a, b, c, d, e);
-  if (s != kUndecided)
-    return -s;
-  return -insphereExactRaw(a, b, c, d, e, ExactMethod::Expansion);
+  return insphereExactRaw(a, b, c, d, e, ExactMethod::Expansion);
 }
 
 } // namespace detail
@@ -515,7 +432,7 @@ orient2d(const double* a, const double* b, const double* c)
 {
   if (isModerate(a[0]) && isModerate(a[1]) && isModerate(b[0]) && isModerate(b[1]) &&
       isModerate(c[0]) && isModerate(c[1])) {
-    const int s = orient2dFilter(a, b, c);
+    const int s = filters::orient2dFilter(a, b, c);
     if (s != kUndecided)
       return s;
   }
@@ -536,7 +453,7 @@ incircle(const double* a, const double* b, const double* c, const double* d)
 {
   const double* const pts[3] = {a, b, c};
   if (allModeratePoints<3, 2>(pts, d)) {
-    const int s = incircleFilter(a, b, c, d);
+    const int s = filters::incircleFilter(a, b, c, d);
     if (s != kUndecided)
       return s;
   }
@@ -722,6 +639,13 @@ inspherePerturbedLex(const double* a, const double* b, const double* c, const do
   const int s = insphere(a, b, c, d, e);
   if (s != 0)
     return s;
+  return detail::insphereTieBreakLex(a, b, c, d, e);
+}
+
+int
+detail::insphereTieBreakLex(const double* a, const double* b, const double* c, const double* d,
+                            const double* e)
+{
   const double* const p[5] = {a, b, c, d, e};
   return insphereTieBreak(p, [&](int x, int y) { return lexGreater<3>(p[x], p[y]); });
 }

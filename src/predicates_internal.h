@@ -7,7 +7,10 @@
 // Predicates for callers that have checked their whole input once with
 // isModerate(): they skip the per-call range check of the public functions.
 
+#include "predicate_filters.h"
+
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 namespace pcl_gamma
@@ -39,12 +42,35 @@ allModerate(const double* x, std::size_t n)
   return ok;
 }
 
-// Same contracts as the public functions, for moderate coordinates only.
+// The exact stages of orient3d and insphere, in Shewchuk's sign convention.
 int
-orient3dModerate(const double* a, const double* b, const double* c, const double* d);
+orient3dExactShewchuk(const double* a, const double* b, const double* c, const double* d);
 int
+insphereExactShewchuk(const double* a, const double* b, const double* c, const double* d,
+                      const double* e);
+
+/** orient3d() for moderate coordinates: inline filter, exact stage on failure. */
+inline int
+orient3dModerate(const double* a, const double* b, const double* c, const double* d)
+{
+  const int s = filters::orient3dFilter(a, b, c, d);
+  return -(s != filters::kUndecided ? s : orient3dExactShewchuk(a, b, c, d));
+}
+
+/** insphere() for moderate coordinates: inline filter, exact stage on failure. */
+inline int
 insphereModerate(const double* a, const double* b, const double* c, const double* d,
-                 const double* e);
+                 const double* e)
+{
+  const int s = filters::insphereFilter(a, b, c, d, e);
+  return -(s != filters::kUndecided ? s : insphereExactShewchuk(a, b, c, d, e));
+}
+
+/** The perturbed insphere sign of five points whose exact insphere is 0
+ * (the second half of inspherePerturbedLex). */
+int
+insphereTieBreakLex(const double* a, const double* b, const double* c, const double* d,
+                    const double* e);
 
 } // namespace detail
 } // namespace predicates

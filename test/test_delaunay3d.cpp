@@ -1543,29 +1543,44 @@ TEST(Delaunay3DBadInput, TooFewPoints)
   }
 }
 
-// All points identical, and 3 distinct points repeated many times: too few after merging.
-TEST(Delaunay3DBadInput, TooFewAfterMergingDuplicates)
+// 100 copies of one point: TooFewPoints after merging the duplicates.
+TEST(Delaunay3DBadInput, AllPointsIdentical)
 {
-  {
-    SCOPED_TRACE("100 identical points");
-    const Points xyz = repeatPoint(0.1, 0.2, 0.3, 100);
-    expectRejected(xyz, Code::TooFewPoints);
-    Delaunay3D dt;
-    dt.build(xyz);
-    EXPECT_EQ(dt.status().duplicates, 99u);
-  }
-  {
-    SCOPED_TRACE("3 distinct points, 300 copies");
-    Points xyz;
-    for (int k = 0; k < 100; ++k) {
-      addPoint(xyz, 0, 0, 0);
-      addPoint(xyz, 1, 0, 0);
-      addPoint(xyz, 0, 1, 0);
+  expectRejected(repeatPoint(0.1, 0.2, 0.3, 100), Code::TooFewPoints);
+}
+
+// 1, 2 or 3 distinct points (3 in general position or co-linear), each repeated many times: the
+// same status as the distinct points alone (TooFewPoints, "fewer than 4 distinct points"), since
+// duplicates are merged first.
+TEST(Delaunay3DBadInput, FewDistinctPointsWithDuplicates)
+{
+  const std::vector<std::pair<std::string, Points>> sets = {
+      {"1 distinct point", {0.5, 0.25, 0.125}},
+      {"2 distinct points", {0, 0, 0, 1, 2, 3}},
+      {"3 distinct points", {0, 0, 0, 1, 0, 0, 0, 1, 0}},
+      {"3 distinct co-linear points", {0, 0, 0, 1, 1, 1, 2, 2, 2}}};
+  for (const auto& set : sets) {
+    SCOPED_TRACE(set.first);
+    Delaunay3D alone;
+    EXPECT_FALSE(alone.build(set.second));
+    EXPECT_EQ(codeName(alone.status().code), std::string("TooFewPoints"));
+    // Each point 100 times, interleaved, then with the copies in blocks.
+    Points interleaved, blocks;
+    const std::size_t m = numPointsOf(set.second);
+    for (std::size_t k = 0; k < 100; ++k)
+      for (std::size_t i = 0; i < m; ++i)
+        addPoint(interleaved, set.second[3 * i], set.second[3 * i + 1], set.second[3 * i + 2]);
+    for (std::size_t i = 0; i < m; ++i)
+      for (std::size_t k = 0; k < 100; ++k)
+        addPoint(blocks, set.second[3 * i], set.second[3 * i + 1], set.second[3 * i + 2]);
+    {
+      SCOPED_TRACE("interleaved copies");
+      expectRejected(interleaved, Code::TooFewPoints);
     }
-    expectRejected(xyz, Code::TooFewPoints);
-    Delaunay3D dt;
-    dt.build(xyz);
-    EXPECT_EQ(dt.status().duplicates, 297u);
+    {
+      SCOPED_TRACE("copies in blocks");
+      expectRejected(blocks, Code::TooFewPoints);
+    }
   }
 }
 
@@ -1715,22 +1730,22 @@ TEST(Delaunay3DEdgeCases, FivePoints)
 // the input without them.
 TEST(Delaunay3DEdgeCases, DuplicatesInLargeInput)
 {
-  const Points base = randomCube(5000, 23);
-  const Points xyz = withDuplicates(base, 700, 24);
-  Delaunay3D dt, plain;
-  buildAndCheck(xyz, dt);
-  buildAndCheck(base, plain);
-  EXPECT_EQ(dt.duplicates().size(), 700u);
-  EXPECT_EQ(dt.numVertices(), 5000u);
-  EXPECT_EQ(dt.numFiniteCells(), plain.numFiniteCells());
-  EXPECT_EQ(dt.numHullFaces(), plain.numHullFaces());
-  // Relabel the cells of the deduplicated input to the ids of the input with duplicates.
+  const Points xyz = withDuplicates(randomCube(5000, 23), 700, 24);
+  // The distinct points alone, in order of first occurrence: distinct[k] is xyz point to_xyz[k].
   const std::vector<std::uint32_t> rep = firstOccurrence(xyz);
   std::vector<std::uint32_t> to_xyz;
   for (std::uint32_t v = 0; v < rep.size(); ++v)
     if (rep[v] == v)
       to_xyz.push_back(v);
   ASSERT_EQ(to_xyz.size(), 5000u);
+  const Points distinct = permuted(xyz, to_xyz);
+  Delaunay3D dt, plain;
+  buildAndCheck(xyz, dt);
+  buildAndCheck(distinct, plain);
+  EXPECT_EQ(dt.duplicates().size(), 700u);
+  EXPECT_EQ(dt.numVertices(), 5000u);
+  EXPECT_EQ(dt.numFiniteCells(), plain.numFiniteCells());
+  EXPECT_EQ(dt.numHullFaces(), plain.numHullFaces());
   EXPECT_TRUE(finiteCells(plain, &to_xyz) == finiteCells(dt));
 }
 

@@ -4,6 +4,8 @@
  */
 #pragma once
 
+#include <pcl_gamma/detail/big_array_allocator.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -91,7 +93,7 @@ public:
   std::size_t
   numCells() const
   {
-    return cell_vertex_.size() / 4;
+    return cells_.size() / 8;
   }
   std::size_t
   numFiniteCells() const;
@@ -112,19 +114,19 @@ public:
   std::uint32_t
   vertex(std::uint32_t c, int i) const
   {
-    return cell_vertex_[4 * std::size_t(c) + i];
+    return cells_[8 * std::size_t(c) + i];
   }
   /** \brief The cell across the face of \a c opposite vertex \a i. */
   std::uint32_t
   neighbor(std::uint32_t c, int i) const
   {
-    return cell_adj_[4 * std::size_t(c) + i] >> 2;
+    return cells_[8 * std::size_t(c) + 4 + i] >> 2;
   }
   /** \brief The index j such that neighbor(neighbor(c,i), j) == c. */
   int
   mirrorIndex(std::uint32_t c, int i) const
   {
-    return int(cell_adj_[4 * std::size_t(c) + i] & 3u);
+    return int(cells_[8 * std::size_t(c) + 4 + i] & 3u);
   }
   bool
   isInfinite(std::uint32_t c) const
@@ -188,9 +190,8 @@ public:
   std::size_t
   memoryBytes() const;
 
-  /** \brief Number of exact (non-filtered) predicate evaluations is not
-   * tracked; this is the number of point-location walk steps of the last
-   * build, for benchmarks. */
+  /** \brief Number of cells visited by the point-location walks of the last
+   * build (for benchmarks). */
   std::uint64_t
   walkSteps() const
   {
@@ -200,9 +201,13 @@ public:
 private:
   friend class DelaunayBuilder;
 
-  std::vector<double> coords_;             // 3 per input point
-  std::vector<std::uint32_t> cell_vertex_; // 4 per cell
-  std::vector<std::uint32_t> cell_adj_;    // 4 per cell: neighbour << 2 | mirror index
+  template <class T>
+  using BigArray = std::vector<T, detail::BigArrayAllocator<T>>;
+
+  BigArray<double> coords_; // 3 per input point
+  // 8 per cell, so that one cell is half a cache line: its 4 vertices, then
+  // for each face i the neighbour across it as (cell << 2 | mirror index).
+  BigArray<std::uint32_t> cells_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> duplicates_;
   std::size_t num_vertices_ = 0;
   std::uint64_t walk_steps_ = 0;
