@@ -132,6 +132,10 @@ private:
     std::uint32_t stamp;
   };
   std::vector<EdgeSlot> edges_;
+  static constexpr std::size_t kLocal = 64;
+  std::vector<std::uint32_t> local_;          // point (or N for kInf) -> local index
+  std::uint32_t local_vertex_[kLocal];        // local index -> point
+  std::vector<std::uint64_t> pairs_ = std::vector<std::uint64_t>(kLocal * kLocal, 0);
   std::uint32_t stamp_ = 0;
   std::unordered_map<std::uint32_t, std::uint32_t> relabeled_; // vertex -> earlier duplicate
 };
@@ -209,7 +213,7 @@ DelaunayBuilder::locate(std::uint32_t p, std::uint32_t start)
   std::uint32_t previous = Delaunay3D::kNone;
   const double* q = pt(p);
   for (;;) {
-    ++t_.walk_steps_;
+    ++t_.stats_.walk_steps;
     const std::uint32_t* v = cell(c);
     if (v[0] == kInf || v[1] == kInf || v[2] == kInf || v[3] == kInf)
       return c; // entered through its hull face: p is beyond it
@@ -289,18 +293,43 @@ DelaunayBuilder::insert(std::uint32_t p, std::uint32_t located)
   // 2. One new cell per boundary face, joining it to p; the conflict slots
   //    are reused first.
   const std::size_t nb = boundary_.size();
-  std::size_t table = 16;
-  while (table < 4 * nb)
-    table <<= 1;
-  // Only the first `table` slots are used, so a small cavity stays in cache
-  // even after a large one grew the array.
-  if (edges_.size() < table)
-    edges_.resize(table, EdgeSlot{0, 0, 0});
+  t_.stats_.conflict_cells += conflicts_.size();
+  t_.stats_.new_cells += nb;
+  // New cells through p are neighbours when they share an edge of the cavity
+  // boundary. Edges are keyed by local indices of the boundary vertices (a
+  // sparse set: no clearing between insertions) in a small matrix; cavities
+  // with more than kLocal boundary vertices (degenerate input) use a hash.
+  std::size_t nverts = 0;
+  for (std::size_t b = 0; b < nb && nverts <= kLocal; ++b)
+    for (int j = 0; j < 4; ++j) {
+      const std::uint32_t v = boundary_[b].v[j];
+      if (j == boundary_[b].i)
+        continue;
+      const std::size_t key = v == kInf ? local_.size() - 1 : v;
+      const std::uint32_t l = local_[key];
+      if (l >= nverts || local_vertex_[l] != key) {
+        if (nverts < kLocal)
+          local_vertex_[nverts] = static_cast<std::uint32_t>(key);
+        local_[key] = static_cast<std::uint32_t>(nverts++);
+      }
+    }
+  const bool use_matrix = nverts <= kLocal;
   if (++stamp_ == 0) { // stamps wrapped: forget every slot
     std::fill(edges_.begin(), edges_.end(), EdgeSlot{0, 0, 0});
+    std::fill(pairs_.begin(), pairs_.end(), std::uint64_t(0));
     stamp_ = 1;
   }
-  const std::uint64_t mask = table - 1;
+  std::uint64_t mask = 0;
+  if (!use_matrix) {
+    std::size_t table = 16;
+    while (table < 4 * nb)
+      table <<= 1;
+    // Only the first `table` slots are used, so a small cavity stays in cache
+    // even after a large one grew the array.
+    if (edges_.size() < table)
+      edges_.resize(table, EdgeSlot{0, 0, 0});
+    mask = table - 1;
+  }
 
   std::uint32_t last = 0;
   for (std::size_t b = 0; b < nb; ++b) {
@@ -308,8 +337,7 @@ DelaunayBuilder::insert(std::uint32_t p, std::uint32_t located)
     const std::uint32_t nc = b < conflicts_.size() ? conflicts_[b] : addCell();
     std::memcpy(cell(nc), f.v, sizeof f.v);
     link(nc, f.i, f.outer >> 2, int(f.outer & 3u));
-    // Faces of nc through p: face k contains p and the edge of the boundary
-    // face without vertex k; new cells sharing that edge are neighbours.
+    // Face k of nc (k != i) contains p and the two vertices other than k, i.
     for (int k = 0; k < 4; ++k) {
       if (k == f.i)
         continue;
@@ -318,19 +346,35 @@ DelaunayBuilder::insert(std::uint32_t p, std::uint32_t located)
       for (int j = 0; j < 4; ++j)
         if (j != k && j != f.i)
           e[m++] = f.v[j];
+      const std::uint32_t cell_face = (nc << 2) | std::uint32_t(k);
+      if (use_matrix) {
+        std::uint32_t la = local_[e[0] == kInf ? local_.size() - 1 : e[0]];
+        std::uint32_t lb = local_[e[1] == kInf ? local_.size() - 1 : e[1]];
+        if (la > lb)
+          std::swap(la, lb);
+        std::uint64_t& slot = pairs_[la * kLocal + lb];
+        if ((slot >> 32) != stamp_) {
+          slot = (std::uint64_t(stamp_) << 32) | cell_face;
+        }
+        else {
+          const std::uint32_t other = static_cast<std::uint32_t>(slot);
+          link(nc, k, other >> 2, int(other & 3u));
+        }
+        continue;
+      }
       if (e[0] > e[1])
         std::swap(e[0], e[1]);
       const std::uint64_t key = (std::uint64_t(e[0]) << 32) | e[1];
       std::uint64_t h = (key * 0x9e3779b97f4a7c15ull) >> 40;
       for (;; ++h) {
-        EdgeSlot& s = edges_[h & mask];
-        if (s.stamp != stamp_) {
-          s = EdgeSlot{key, (nc << 2) | std::uint32_t(k), stamp_};
+        EdgeSlot& es = edges_[h & mask];
+        if (es.stamp != stamp_) {
+          es = EdgeSlot{key, cell_face, stamp_};
           break;
         }
-        if (s.key == key) {
-          link(nc, k, s.cell_face >> 2, int(s.cell_face & 3u));
-          s.key = ~std::uint64_t(0); // matched: keep the slot occupied, never equal
+        if (es.key == key) {
+          link(nc, k, es.cell_face >> 2, int(es.cell_face & 3u));
+          es.key = ~std::uint64_t(0); // matched: keep the slot occupied, never equal
           break;
         }
       }
@@ -434,6 +478,7 @@ DelaunayBuilder::run()
                 "at most " + std::to_string(Delaunay3D::kMaxPoints) + " points are supported");
 
   std::vector<std::uint32_t> order = detail::brioHilbertOrder(xyz, n);
+  local_.assign(n + 1, 0);
   // Uniform points give about 6.8 cells per point (24 pi^2 / 35 finite ones,
   // plus the hull); surface samples fewer. Reserve that, trim at the end.
   cells_.resize(8 * (n * 68 / 10 + 64));
@@ -476,7 +521,7 @@ Delaunay3D::build(const double* xyz, std::size_t n)
   cells_.clear();
   duplicates_.clear();
   num_vertices_ = 0;
-  walk_steps_ = 0;
+  stats_ = BuildStats{};
   status_ = DelaunayStatus{};
   status_.points = n;
   DelaunayBuilder builder(*this);

@@ -13,6 +13,7 @@
 // -ffp-contract=off (CMakeLists.txt sets it for the whole library).
 
 #include <cmath>
+#include <limits>
 
 namespace pcl_gamma
 {
@@ -33,6 +34,27 @@ inline constexpr double kOrient2dBound = (3.0 + 16.0 * kEps) * kEps;
 inline constexpr double kOrient3dBound = (7.0 + 56.0 * kEps) * kEps;
 inline constexpr double kIncircleBound = (10.0 + 96.0 * kEps) * kEps;
 inline constexpr double kInsphereBound = (16.0 + 224.0 * kEps) * kEps;
+
+// The same bounds for a floating-point type F with unit roundoff u: the
+// analysis holds for any binary format, so the filters are also run in
+// x87 extended precision (u = 2^-64) as a second stage.
+struct BoundCoefficients
+{
+  double a, b; // bound = (a + b u) u
+};
+inline constexpr BoundCoefficients kOrient3dBoundBase{7.0, 56.0};
+inline constexpr BoundCoefficients kInsphereBoundBase{16.0, 224.0};
+
+template <class F>
+inline F
+filterBound(BoundCoefficients k)
+{
+  const F u = std::numeric_limits<F>::epsilon() / 2;
+  return (F(k.a) + F(k.b) * u) * u;
+}
+
+/** Is long double more precise than double here (x87 extended on x86)? */
+inline constexpr bool kExtendedLongDouble = std::numeric_limits<long double>::digits > 53;
 
 // Filter result meaning "could not decide".
 inline constexpr int kUndecided = 2;
@@ -55,24 +77,32 @@ orient2dFilter(const double* a, const double* b, const double* c)
   return kUndecided;
 }
 
+template <class F>
+inline int
+orient3dFilterT(const double* a, const double* b, const double* c, const double* d)
+{
+  const F adx = F(a[0]) - F(d[0]), bdx = F(b[0]) - F(d[0]), cdx = F(c[0]) - F(d[0]);
+  const F ady = F(a[1]) - F(d[1]), bdy = F(b[1]) - F(d[1]), cdy = F(c[1]) - F(d[1]);
+  const F adz = F(a[2]) - F(d[2]), bdz = F(b[2]) - F(d[2]), cdz = F(c[2]) - F(d[2]);
+  const F bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+  const F cdxady = cdx * ady, adxcdy = adx * cdy;
+  const F adxbdy = adx * bdy, bdxady = bdx * ady;
+  const F det =
+      adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
+  const F permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * std::fabs(adz) +
+                           (std::fabs(cdxady) + std::fabs(adxcdy)) * std::fabs(bdz) +
+                           (std::fabs(adxbdy) + std::fabs(bdxady)) * std::fabs(cdz);
+  const F errbound = filterBound<F>(kOrient3dBoundBase) * permanent;
+  if (det > errbound || -det > errbound)
+    return det > F(0) ? 1 : -1;
+  return kUndecided;
+}
+
+/** The filter in double. */
 inline int
 orient3dFilter(const double* a, const double* b, const double* c, const double* d)
 {
-  const double adx = a[0] - d[0], bdx = b[0] - d[0], cdx = c[0] - d[0];
-  const double ady = a[1] - d[1], bdy = b[1] - d[1], cdy = c[1] - d[1];
-  const double adz = a[2] - d[2], bdz = b[2] - d[2], cdz = c[2] - d[2];
-  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
-  const double cdxady = cdx * ady, adxcdy = adx * cdy;
-  const double adxbdy = adx * bdy, bdxady = bdx * ady;
-  const double det =
-      adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
-  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * std::fabs(adz) +
-                           (std::fabs(cdxady) + std::fabs(adxcdy)) * std::fabs(bdz) +
-                           (std::fabs(adxbdy) + std::fabs(bdxady)) * std::fabs(cdz);
-  const double errbound = kOrient3dBound * permanent;
-  if (det > errbound || -det > errbound)
-    return signOf(det);
-  return kUndecided;
+  return orient3dFilterT<double>(a, b, c, d);
 }
 
 inline int
@@ -97,51 +127,60 @@ incircleFilter(const double* a, const double* b, const double* c, const double* 
   return kUndecided;
 }
 
+template <class F>
+inline int
+insphereFilterT(const double* a, const double* b, const double* c, const double* d,
+               const double* e)
+{
+  const F aex = F(a[0]) - F(e[0]), bex = F(b[0]) - F(e[0]), cex = F(c[0]) - F(e[0]), dex = F(d[0]) - F(e[0]);
+  const F aey = F(a[1]) - F(e[1]), bey = F(b[1]) - F(e[1]), cey = F(c[1]) - F(e[1]), dey = F(d[1]) - F(e[1]);
+  const F aez = F(a[2]) - F(e[2]), bez = F(b[2]) - F(e[2]), cez = F(c[2]) - F(e[2]), dez = F(d[2]) - F(e[2]);
+
+  const F aexbey = aex * bey, bexaey = bex * aey;
+  const F bexcey = bex * cey, cexbey = cex * bey;
+  const F cexdey = cex * dey, dexcey = dex * cey;
+  const F dexaey = dex * aey, aexdey = aex * dey;
+  const F aexcey = aex * cey, cexaey = cex * aey;
+  const F bexdey = bex * dey, dexbey = dex * bey;
+  const F ab = aexbey - bexaey, bc = bexcey - cexbey, cd = cexdey - dexcey;
+  const F da = dexaey - aexdey, ac = aexcey - cexaey, bd = bexdey - dexbey;
+
+  const F abc = aez * bc - bez * ac + cez * ab;
+  const F bcd = bez * cd - cez * bd + dez * bc;
+  const F cda = cez * da + dez * ac + aez * cd;
+  const F dab = dez * ab + aez * bd + bez * da;
+
+  const F alift = aex * aex + aey * aey + aez * aez;
+  const F blift = bex * bex + bey * bey + bez * bez;
+  const F clift = cex * cex + cey * cey + cez * cez;
+  const F dlift = dex * dex + dey * dey + dez * dez;
+
+  const F det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
+
+  const F az = std::fabs(aez), bz = std::fabs(bez), cz = std::fabs(cez),
+               dz = std::fabs(dez);
+  const F pab = std::fabs(aexbey) + std::fabs(bexaey);
+  const F pbc = std::fabs(bexcey) + std::fabs(cexbey);
+  const F pcd = std::fabs(cexdey) + std::fabs(dexcey);
+  const F pda = std::fabs(dexaey) + std::fabs(aexdey);
+  const F pac = std::fabs(aexcey) + std::fabs(cexaey);
+  const F pbd = std::fabs(bexdey) + std::fabs(dexbey);
+  const F permanent = (pcd * bz + pbd * cz + pbc * dz) * alift +
+                           (pda * cz + pac * dz + pcd * az) * blift +
+                           (pab * dz + pbd * az + pda * bz) * clift +
+                           (pbc * az + pac * bz + pab * cz) * dlift;
+  const F errbound = filterBound<F>(kInsphereBoundBase) * permanent;
+  if (det > errbound || -det > errbound)
+    return det > F(0) ? 1 : -1;
+  return kUndecided;
+}
+
+/** The filter in double. */
 inline int
 insphereFilter(const double* a, const double* b, const double* c, const double* d,
                const double* e)
 {
-  const double aex = a[0] - e[0], bex = b[0] - e[0], cex = c[0] - e[0], dex = d[0] - e[0];
-  const double aey = a[1] - e[1], bey = b[1] - e[1], cey = c[1] - e[1], dey = d[1] - e[1];
-  const double aez = a[2] - e[2], bez = b[2] - e[2], cez = c[2] - e[2], dez = d[2] - e[2];
-
-  const double aexbey = aex * bey, bexaey = bex * aey;
-  const double bexcey = bex * cey, cexbey = cex * bey;
-  const double cexdey = cex * dey, dexcey = dex * cey;
-  const double dexaey = dex * aey, aexdey = aex * dey;
-  const double aexcey = aex * cey, cexaey = cex * aey;
-  const double bexdey = bex * dey, dexbey = dex * bey;
-  const double ab = aexbey - bexaey, bc = bexcey - cexbey, cd = cexdey - dexcey;
-  const double da = dexaey - aexdey, ac = aexcey - cexaey, bd = bexdey - dexbey;
-
-  const double abc = aez * bc - bez * ac + cez * ab;
-  const double bcd = bez * cd - cez * bd + dez * bc;
-  const double cda = cez * da + dez * ac + aez * cd;
-  const double dab = dez * ab + aez * bd + bez * da;
-
-  const double alift = aex * aex + aey * aey + aez * aez;
-  const double blift = bex * bex + bey * bey + bez * bez;
-  const double clift = cex * cex + cey * cey + cez * cez;
-  const double dlift = dex * dex + dey * dey + dez * dez;
-
-  const double det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
-
-  const double az = std::fabs(aez), bz = std::fabs(bez), cz = std::fabs(cez),
-               dz = std::fabs(dez);
-  const double pab = std::fabs(aexbey) + std::fabs(bexaey);
-  const double pbc = std::fabs(bexcey) + std::fabs(cexbey);
-  const double pcd = std::fabs(cexdey) + std::fabs(dexcey);
-  const double pda = std::fabs(dexaey) + std::fabs(aexdey);
-  const double pac = std::fabs(aexcey) + std::fabs(cexaey);
-  const double pbd = std::fabs(bexdey) + std::fabs(dexbey);
-  const double permanent = (pcd * bz + pbd * cz + pbc * dz) * alift +
-                           (pda * cz + pac * dz + pcd * az) * blift +
-                           (pab * dz + pbd * az + pda * bz) * clift +
-                           (pbc * az + pac * bz + pab * cz) * dlift;
-  const double errbound = kInsphereBound * permanent;
-  if (det > errbound || -det > errbound)
-    return signOf(det);
-  return kUndecided;
+  return insphereFilterT<double>(a, b, c, d, e);
 }
 
 } // namespace filters

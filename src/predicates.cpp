@@ -16,6 +16,7 @@
 #include <pcl_gamma/predicates.h>
 
 #include "expansion.h"
+#include "predicates_dd.h"
 #include "predicates_internal.h"
 
 #include <boost/multiprecision/cpp_int.hpp>
@@ -408,9 +409,25 @@ coplanarIncircleDetSign(const double* a, const double* b, const double* c, const
 namespace detail
 {
 
+// Order after the first filter failed: exact double evaluation for small
+// lattices (exact ties are the common failure there), then the double-word
+// filter (near ties), then the exact stages.
+
 int
 orient3dExactShewchuk(const double* a, const double* b, const double* c, const double* d)
 {
+  const double* const pts[3] = {a, b, c};
+  double h[3][3], t[3][3];
+  if (differences(pts, d, h, t) && smallLattice(h, kLatticeOrient3d))
+    return signOf(orient3dDet(h[0], h[1], h[2]));
+  if (filters::kExtendedLongDouble) {
+    const int s = filters::orient3dFilterT<long double>(a, b, c, d);
+    if (s != kUndecided)
+      return s;
+  }
+  const int s = dd::orient3dDW(a, b, c, d);
+  if (s != dd::kUndecided)
+    return s;
   return orient3dExactRaw(a, b, c, d, ExactMethod::Expansion);
 }
 
@@ -418,6 +435,18 @@ int
 insphereExactShewchuk(const double* a, const double* b, const double* c, const double* d,
                       const double* e)
 {
+  const double* const pts[4] = {a, b, c, d};
+  double h[4][3], t[4][3];
+  if (differences(pts, e, h, t) && smallLattice(h, kLatticeInsphere))
+    return signOf(insphereDet(h[0], h[1], h[2], h[3]));
+  if (filters::kExtendedLongDouble) {
+    const int s = filters::insphereFilterT<long double>(a, b, c, d, e);
+    if (s != kUndecided)
+      return s;
+  }
+  const int s = dd::insphereDW(a, b, c, d, e);
+  if (s != dd::kUndecided)
+    return s;
   return insphereExactRaw(a, b, c, d, e, ExactMethod::Expansion);
 }
 
@@ -552,20 +581,30 @@ byPriority(int (&order)[N], Greater greater)
   std::sort(order, order + N, greater);
 }
 
-/** The perturbed insphere sign once the exact one is 0 (see above). */
+/** The perturbed insphere sign once the exact one is 0 (see above). Points
+ * are taken in priority order by repeated selection: the first one usually
+ * decides, so a full sort would be wasted. */
 template <class Greater>
 int
 insphereTieBreak(const double* const (&p)[5], Greater greater)
 {
-  int order[5];
-  byPriority(order, greater);
-  for (const int i : order) {
+  const bool moderate = detail::allModerate(p[0], 3) && detail::allModerate(p[1], 3) &&
+                        detail::allModerate(p[2], 3) && detail::allModerate(p[3], 3) &&
+                        detail::allModerate(p[4], 3);
+  bool used[5] = {false, false, false, false, false};
+  for (int round = 0; round < 5; ++round) {
+    int i = -1;
+    for (int j = 0; j < 5; ++j)
+      if (!used[j] && (i < 0 || greater(j, i)))
+        i = j;
+    used[i] = true;
     const double* q[4];
     int m = 0;
     for (int j = 0; j < 5; ++j)
       if (j != i)
         q[m++] = p[j];
-    const int o = orient3d(q[0], q[1], q[2], q[3]);
+    const int o = moderate ? detail::orient3dModerate(q[0], q[1], q[2], q[3])
+                           : orient3d(q[0], q[1], q[2], q[3]);
     // Ours is -det[x y z w 1]; the minor is the Shewchuk orientation, i.e.
     // -orient3d; the cofactor sign is (-1)^(i+1+4). Together: (-1)^(i+1).
     if (o != 0)

@@ -13,8 +13,19 @@ function(pcl_gamma_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+pcl_gamma_add_gtest(test_spatial_sort test_spatial_sort.cpp)
 foreach(t test_predicates test_delaunay3d)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp) # TEMPORARY while the files are written
     pcl_gamma_add_gtest(${t} ${t}.cpp)
   endif()
 endforeach()
+
+# package.xml must parse with catkin_pkg (python3-catkin-pkg is a Debian
+# package for the system python, hence /usr/bin/python3).
+find_program(PCL_GAMMA_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT PCL_GAMMA_SYSTEM_PYTHON)
+  find_program(PCL_GAMMA_SYSTEM_PYTHON python3 REQUIRED)
+endif()
+add_test(NAME package_xml
+  COMMAND ${PCL_GAMMA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_package_xml.py
+          ${PROJECT_SOURCE_DIR}/package.xml)

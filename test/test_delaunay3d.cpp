@@ -17,6 +17,7 @@
 #pragma GCC diagnostic ignored "-Wsign-conversion"
 #pragma GCC diagnostic ignored "-Wshadow"
 #pragma GCC diagnostic ignored "-Wpedantic"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <boost/multiprecision/cpp_int.hpp>
 #pragma GCC diagnostic pop
 
@@ -46,6 +47,15 @@ using Points = std::vector<double>;
 using Cell = std::array<std::uint32_t, 4>;
 using Tri = std::array<std::uint32_t, 3>;
 using BigInt = boost::multiprecision::cpp_int;
+/** \brief Fixed-width integers for the brute-force reference: no heap allocation, so much faster
+ * (also under sanitizers); "checked" throws on overflow instead of wrapping, so a result is exact
+ * or the test fails. */
+using ExactInt = boost::multiprecision::number<
+    boost::multiprecision::cpp_int_backend<1024,
+                                           1024,
+                                           boost::multiprecision::signed_magnitude,
+                                           boost::multiprecision::checked,
+                                           void>>;
 using Rational = boost::multiprecision::cpp_rational;
 
 constexpr std::uint32_t kInf = Delaunay3D::kInfinite;
@@ -496,14 +506,9 @@ buildAndCheck(const Points& xyz)
 // ------------------------------------------------------------------------------------------------
 // Exact reference, independent of the library's predicates
 
+template <class Num>
 int
-sgn(const BigInt& v)
-{
-  return v > 0 ? 1 : (v < 0 ? -1 : 0);
-}
-
-int
-sgn(const Rational& v)
+sgn(const Num& v)
 {
   return v > 0 ? 1 : (v < 0 ? -1 : 0);
 }
@@ -553,7 +558,8 @@ rationalCoordinates(const Points& xyz)
 
 /** \brief The coordinates times their common denominator 2^-emin: integers, so that integer
  * arithmetic on them is exact rational arithmetic (and much faster than cpp_rational). */
-std::vector<BigInt>
+template <class Int = ExactInt>
+std::vector<Int>
 integerCoordinates(const Points& xyz)
 {
   int emin = std::numeric_limits<int>::max();
@@ -564,12 +570,12 @@ integerCoordinates(const Points& xyz)
     if (m != 0)
       emin = std::min(emin, e);
   }
-  std::vector<BigInt> out;
+  std::vector<Int> out;
   for (double v : xyz) {
     std::int64_t m;
     int e;
     splitDouble(v, m, e);
-    out.push_back(m == 0 ? BigInt(0) : BigInt(m) << static_cast<unsigned>(e - emin));
+    out.push_back(m == 0 ? Int(0) : Int(Int(m) * (Int(1) << static_cast<unsigned>(e - emin))));
   }
   return out;
 }
@@ -785,20 +791,20 @@ expectMatchesBruteForce(const Points& xyz, const std::vector<Num>& exact)
 void
 expectWeaklyDelaunay(const Delaunay3D& dt, const Points& xyz)
 {
-  const ExactReference<BigInt> ref(integerCoordinates(xyz));
+  const ExactReference<ExactInt> ref(integerCoordinates(xyz));
   const std::vector<std::uint32_t> rep = firstOccurrence(xyz);
-  BigInt cell_volume = 0;
+  ExactInt cell_volume = 0;
   std::size_t bad = 0;
   for (std::uint32_t c = 0; c < dt.numCells(); ++c) {
     if (dt.isInfinite(c))
       continue;
     const std::uint32_t a = dt.vertex(c, 0), b = dt.vertex(c, 1), cc = dt.vertex(c, 2),
                         d = dt.vertex(c, 3);
-    const BigInt vol = ref.orientValue(a, b, cc, d);
+    const ExactInt vol = ref.orientValue(a, b, cc, d);
     if (vol <= 0 && bad++ < 3)
       ADD_FAILURE() << "cell " << c << " is not positively oriented";
     cell_volume += vol;
-    const std::array<BigInt, 5> s = ref.sphere(a, b, cc, d);
+    const std::array<ExactInt, 5> s = ref.sphere(a, b, cc, d);
     const int o = sgn(s[3]);
     for (std::uint32_t e = 0; e < ref.size(); ++e) {
       if (rep[e] != e || e == a || e == b || e == cc || e == d)
@@ -808,13 +814,13 @@ expectWeaklyDelaunay(const Delaunay3D& dt, const Points& xyz)
                       << " (" << a << " " << b << " " << cc << " " << d << ")";
     }
   }
-  BigInt hull_volume = 0;
+  ExactInt hull_volume = 0;
   for (const auto& face : dt.hullFaces()) {
     std::uint32_t t[3];
     dt.hullTriangle(face.first, t);
     // det[p0; p1; p2] = 6 * signed volume of (origin, p0, p1, p2); summed over an outward closed
     // surface it is 6 * the enclosed volume.
-    BigInt det =
+    ExactInt det =
         ref.x(t[0], 0) * (ref.x(t[1], 1) * ref.x(t[2], 2) - ref.x(t[1], 2) * ref.x(t[2], 1)) -
         ref.x(t[0], 1) * (ref.x(t[1], 0) * ref.x(t[2], 2) - ref.x(t[1], 2) * ref.x(t[2], 0)) +
         ref.x(t[0], 2) * (ref.x(t[1], 0) * ref.x(t[2], 1) - ref.x(t[1], 1) * ref.x(t[2], 0));
@@ -1274,7 +1280,7 @@ TEST(Delaunay3DBruteForce, ReferenceSanity)
   addPoint(xyz, 2, 2, 2);          // far outside
   addPoint(xyz, 1, 1, 1);          // on the circumsphere (centre (1/2,1/2,1/2))
   addPoint(xyz, 0.5, 0.5, 0.5);    // the centre
-  const ExactReference<BigInt> ref(integerCoordinates(xyz));
+  const ExactReference<ExactInt> ref(integerCoordinates(xyz));
   const ExactReference<Rational> rref(rationalCoordinates(xyz));
   EXPECT_EQ(ref.orient(0, 1, 2, 3), 1);
   EXPECT_EQ(ref.orient(0, 2, 1, 3), -1);
@@ -1297,12 +1303,22 @@ TEST(Delaunay3DBruteForce, ReferenceSanity)
   Rng rng(99);
   for (int i = 0; i < 30; ++i)
     odd.push_back(std::ldexp(rng.uniform(-1.0, 1.0), static_cast<int>(rng.below(200)) - 100));
-  const ExactReference<BigInt> oi(integerCoordinates(odd));
+  const ExactReference<BigInt> oi(integerCoordinates<BigInt>(odd));
   const ExactReference<Rational> orr(rationalCoordinates(odd));
   for (std::size_t a = 0; a + 4 < 10; ++a) {
     EXPECT_EQ(oi.orient(a, a + 1, a + 2, a + 3), orr.orient(a, a + 1, a + 2, a + 3));
     EXPECT_EQ(oi.inSphere(a, a + 1, a + 2, a + 3, a + 4),
               orr.inSphere(a, a + 1, a + 2, a + 3, a + 4));
+  }
+  // The fixed-width integers used by the brute-force tests agree with cpp_rational as well.
+  const Points cube = normalisedSphere(9, 98);
+  const ExactReference<ExactInt> ci(integerCoordinates(cube));
+  const ExactReference<Rational> cr(rationalCoordinates(cube));
+  for (std::size_t e = 4; e < 9; ++e) {
+    EXPECT_EQ(ci.orient(0, 1, 2, e), cr.orient(0, 1, 2, e));
+    EXPECT_EQ(ci.inSphere(0, 1, 2, 3, e), cr.inSphere(0, 1, 2, 3, e));
+    EXPECT_EQ(ci.inSphere(e - 4, e - 3, e - 2, e - 1, e),
+              cr.inSphere(e - 4, e - 3, e - 2, e - 1, e));
   }
   const std::vector<Rational> q = rationalCoordinates(odd);
   for (std::size_t i = 0; i < odd.size(); ++i)

@@ -7,11 +7,15 @@
  * \file test_predicates.cpp
  * \brief Tests of the exact geometric predicates against an independent reference.
  *
- * The reference converts every double exactly to a boost::multiprecision::cpp_rational and
- * evaluates the sign of the full (untranslated) determinant by fraction-exact Gaussian
- * elimination; it shares no code and no formula with src/predicates.cpp. Every predicate is
- * checked in its adaptive form and in both exact stages (ExactMethod::Expansion and
- * ExactMethod::BigInteger). All random inputs come from fixed seeds.
+ * The reference converts every double exactly to a boost::multiprecision::cpp_rational, builds
+ * the full (untranslated) matrix and takes the sign of its determinant; it shares no code and
+ * no formula with src/predicates.cpp. For speed the bulk of the checks use detSign(): each
+ * column is scaled by a power of two that makes it integral (exact, sign-preserving) and
+ * fraction-free Gaussian elimination (Bareiss) runs on big integers. Reference.* proves that
+ * detSign agrees with fraction-exact rational Gaussian elimination (detGauss) and Laplace
+ * expansion (detLaplace), and that the in-sphere signs agree with exact circumcentres.
+ * Every predicate is checked in its adaptive form and in both exact stages
+ * (ExactMethod::Expansion and ExactMethod::BigInteger). All random inputs use fixed seeds.
  *
  * Sign conventions of the reference (rows of the matrices are the points, in argument order):
  *   orient2d(a,b,c)         = +sign det [x y 1]
@@ -135,6 +139,57 @@ detGauss(RMatrix m)
   return result;
 }
 
+/**
+ * Exact sign of det(m), fast: every column is multiplied by the power of two that makes it
+ * integral (all entries are dyadic rationals; a positive factor keeps the sign), then
+ * fraction-free Gaussian elimination (Bareiss) runs on big integers. Cross-checked against
+ * detGauss and detLaplace in Reference.DeterminantMethodsAndCircumcentreAgree.
+ */
+int
+detSign(const RMatrix& m)
+{
+  namespace mp = boost::multiprecision;
+  const std::size_t n = m.size();
+  std::vector<std::vector<BigInt>> a(n, std::vector<BigInt>(n));
+  for (std::size_t j = 0; j < n; ++j) {
+    std::size_t shift = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (m[i].size() != n)
+        throw std::invalid_argument("detSign: matrix is not square");
+      const BigInt den = mp::denominator(m[i][j]);
+      if ((den & (den - 1)) != 0)
+        throw std::invalid_argument("detSign: entry is not a dyadic rational");
+      shift = std::max(shift, static_cast<std::size_t>(mp::msb(den)));
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const BigInt num = mp::numerator(m[i][j]);
+      const std::size_t den_bits = mp::msb(BigInt(mp::denominator(m[i][j])));
+      a[i][j] = num < 0 ? BigInt(-(BigInt(-num) << (shift - den_bits)))
+                        : BigInt(num << (shift - den_bits));
+    }
+  }
+  int sign = 1;
+  BigInt prev = 1;
+  for (std::size_t k = 0; k < n; ++k) {
+    std::size_t p = k;
+    while (p < n && a[p][k] == 0)
+      ++p;
+    if (p == n)
+      return 0;
+    if (p != k) {
+      std::swap(a[p], a[k]);
+      sign = -sign;
+    }
+    for (std::size_t i = k + 1; i < n; ++i) {
+      for (std::size_t j = k + 1; j < n; ++j)
+        a[i][j] = BigInt(a[i][j] * a[k][k] - a[i][k] * a[k][j]) / prev; // exact division
+      a[i][k] = 0;
+    }
+    prev = a[k][k];
+  }
+  return a[n - 1][n - 1] < 0 ? -sign : sign;
+}
+
 RMatrix
 minorOf(const RMatrix& m, std::size_t row, std::size_t col)
 {
@@ -234,16 +289,15 @@ pointMatrix(const Config& cf, bool lifted)
 int
 perturbedDetSign(const RMatrix& m, std::size_t col, const Ids& ids)
 {
-  const int s = signOf(detGauss(m));
+  const int s = detSign(m);
   if (s != 0)
     return s;
   std::vector<std::size_t> order(m.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-    return ids[x] > ids[y];
-  });
+  std::sort(
+      order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return ids[x] > ids[y]; });
   for (const std::size_t i : order) {
-    const int minor_sign = signOf(detGauss(minorOf(m, i, col)));
+    const int minor_sign = detSign(minorOf(m, i, col));
     if (minor_sign != 0)
       return (i + col) % 2 == 0 ? minor_sign : -minor_sign;
   }
@@ -254,7 +308,7 @@ perturbedDetSign(const RMatrix& m, std::size_t col, const Ids& ids)
 int
 refOrient(const Config& cf)
 {
-  const int s = signOf(detGauss(pointMatrix(cf, false)));
+  const int s = detSign(pointMatrix(cf, false));
   return cf.dim == 2 ? s : -s;
 }
 
@@ -262,7 +316,7 @@ refOrient(const Config& cf)
 int
 refInSphere(const Config& cf)
 {
-  const int s = signOf(detGauss(pointMatrix(cf, true)));
+  const int s = detSign(pointMatrix(cf, true));
   return cf.dim == 2 ? s : -s;
 }
 
@@ -296,7 +350,7 @@ projectedOrient(const RMatrix& lifted)
   RMatrix m;
   for (std::size_t i = 0; i < 3; ++i)
     m.push_back({lifted[i][0], lifted[i][1], Rational(1)});
-  return signOf(detGauss(m));
+  return detSign(m);
 }
 
 /**
@@ -314,7 +368,7 @@ refCoplanarIncircleImpl(const Config& cf, const Ids* ids, bool* consistent)
     const int o = projectedOrient(m);
     if (o == 0)
       continue;
-    const int s = ids ? perturbedDetSign(m, 2, *ids) : signOf(detGauss(m));
+    const int s = ids ? perturbedDetSign(m, 2, *ids) : detSign(m);
     if (result != 2 && result != o * s)
       *consistent = false;
     result = o * s;
@@ -345,7 +399,7 @@ refCoplanarIncirclePerturbed(const Config& cf, const Ids& ids)
 bool
 refCoplanar(const Config& cf)
 {
-  return signOf(detGauss(pointMatrix(cf, false))) == 0;
+  return detSign(pointMatrix(cf, false)) == 0;
 }
 
 bool
@@ -514,8 +568,7 @@ int
 callInSpherePerturbed(const Config& cf, const Ids& id)
 {
   if (cf.dim == 2)
-    return pr::incirclePerturbed(
-        cf.p(0), cf.p(1), cf.p(2), cf.p(3), id[0], id[1], id[2], id[3]);
+    return pr::incirclePerturbed(cf.p(0), cf.p(1), cf.p(2), cf.p(3), id[0], id[1], id[2], id[3]);
   return pr::inspherePerturbed(
       cf.p(0), cf.p(1), cf.p(2), cf.p(3), cf.p(4), id[0], id[1], id[2], id[3], id[4]);
 }
@@ -557,8 +610,7 @@ describe(const Config& cf, const Ids* ids)
 class Checker
 {
 public:
-  explicit Checker(std::string name, bool quiet = false) : name_(std::move(name)), quiet_(quiet)
-  {}
+  explicit Checker(std::string name, bool quiet = false) : name_(std::move(name)), quiet_(quiet) {}
   Checker(const Checker&) = delete;
   Checker&
   operator=(const Checker&) = delete;
@@ -567,10 +619,8 @@ public:
     if (!quiet_)
       g_total_checks += checks_;
     if (!quiet_)
-      std::printf("[  checks  ] %s: %zu checks, %zu mismatches\n",
-                  name_.c_str(),
-                  checks_,
-                  failures_);
+      std::printf(
+          "[  checks  ] %s: %zu checks, %zu mismatches\n", name_.c_str(), checks_, failures_);
   }
 
   void
@@ -630,19 +680,21 @@ checkInSphere(Checker& ck, const Config& cf, int expected, const Ids* ids = null
   for (const Stage s : kStages)
     ck.expect(name + stageName(s), callInSphere(cf, s), expected, cf);
   if (ids && expected != 0)
-    ck.expect(name + "perturbed (non-degenerate)", callInSpherePerturbed(cf, *ids), expected,
-              cf, ids);
+    ck.expect(
+        name + "perturbed (non-degenerate)", callInSpherePerturbed(cf, *ids), expected, cf, ids);
 }
 
 void
 checkCoplanar(Checker& ck, const Config& cf, int expected, const Ids* ids = nullptr)
 {
   for (const Stage s : kStages)
-    ck.expect(std::string("coplanarIncircle ") + stageName(s), callCoplanar(cf, s), expected,
-              cf);
+    ck.expect(std::string("coplanarIncircle ") + stageName(s), callCoplanar(cf, s), expected, cf);
   if (ids && expected != 0)
-    ck.expect("coplanarIncirclePerturbed (non-degenerate)", callCoplanarPerturbed(cf, *ids),
-              expected, cf, ids);
+    ck.expect("coplanarIncirclePerturbed (non-degenerate)",
+              callCoplanarPerturbed(cf, *ids),
+              expected,
+              cf,
+              ids);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -816,12 +868,17 @@ degenerateOrientConfig(Rng& g, std::size_t dim, int base_bits, int dir_bits)
   return cf;
 }
 
-/** 4 (dim 2) or 5 (dim 3) distinct lattice points on one circle / sphere, translated. */
+/**
+ * 4 (dim 2) or 5 (dim 3) distinct lattice points on one circle / sphere, translated: the
+ * circle of radius 1105 (108 points), the spheres of radius 3 (30 points, (1,2,2)-type) and 21
+ * (270 points), and the 8 corners of a unit cube.
+ */
 Config
 cosphericalConfig(Rng& g, std::size_t dim, int offset_bits)
 {
   static const std::vector<std::array<int, 2>> circle = circlePoints(1105);
   static const std::vector<std::array<int, 3>> sphere = spherePoints(21);
+  static const std::vector<std::array<int, 3>> sphere3 = spherePoints(3); // (1,2,2)-type
   static const std::vector<std::array<int, 3>> cube = {
       {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
   Config cf;
@@ -835,8 +892,8 @@ cosphericalConfig(Rng& g, std::size_t dim, int offset_bits)
         cf.c.push_back(off[k] + circle[i][k]);
   }
   else {
-    const bool use_cube = g() % 4 == 0;
-    const auto& pts = use_cube ? cube : sphere;
+    const std::uint64_t which = g() % 4;
+    const auto& pts = which == 0 ? cube : (which == 1 ? sphere3 : sphere);
     for (const std::size_t i : pick(g, pts.size(), 5))
       for (std::size_t k = 0; k < 3; ++k)
         cf.c.push_back(off[k] + pts[i][k]);
@@ -1017,30 +1074,51 @@ TEST(Reference, SignConventionsOnSimpleExamples)
 
   // toRational is exact: it round-trips through the integer mantissa for odd cases.
   EXPECT_EQ(toRational(0.1), Rational(BigInt(3602879701896397), BigInt(1) << 55));
-  EXPECT_EQ(toRational(-std::ldexp(1.0, -1074)),
-            -Rational(BigInt(1), BigInt(BigInt(1) << 1074)));
+  EXPECT_EQ(toRational(-std::ldexp(1.0, -1074)), -Rational(BigInt(1), BigInt(BigInt(1) << 1074)));
   EXPECT_EQ(toRational(std::ldexp(1.0, 1000)), Rational(BigInt(BigInt(1) << 1000)));
 }
 
-// Proves the reference is self-consistent: elimination equals Laplace expansion, and the
-// determinant-based insphere/coplanar signs equal the circumcentre-distance signs.
-TEST(Reference, GaussMatchesLaplaceAndCircumcentre)
+/** sign(detGauss) == detSign == sign(detLaplace), and detGauss == detLaplace exactly. */
+void
+expectDeterminantsAgree(const RMatrix& m, const Config& cf)
+{
+  const Rational gauss = detGauss(m);
+  ASSERT_EQ(gauss, detLaplace(m)) << describe(cf, nullptr);
+  ASSERT_EQ(signOf(gauss), detSign(m)) << describe(cf, nullptr);
+}
+
+// Proves the reference is self-consistent: the fast Bareiss sign, rational Gaussian
+// elimination and Laplace expansion agree (also with coordinates from 2^-1000 to 2^1000 and
+// on degenerate matrices), and the determinant-based incircle/insphere/coplanar signs equal
+// the signs obtained from the exact circumcentre and squared distances.
+TEST(Reference, DeterminantMethodsAndCircumcentreAgree)
 {
   Rng g(11);
-  for (int it = 0; it < 150; ++it) {
+  for (int it = 0; it < 100; ++it) {
     const bool rexp = it % 2 == 1;
     const Config c3 = randomConfig(g, 3, 5, rexp);
-    const RMatrix m = pointMatrix(c3, true);
-    ASSERT_EQ(detGauss(m), detLaplace(m));
+    expectDeterminantsAgree(pointMatrix(c3, true), c3);
+    expectDeterminantsAgree(pointMatrix(c3, false), c3);
     ASSERT_EQ(refInSphere(c3), geoInSphere(c3)) << describe(c3, nullptr);
     const Config c2 = randomConfig(g, 2, 4, rexp);
-    ASSERT_EQ(detGauss(pointMatrix(c2, true)), detLaplace(pointMatrix(c2, true)));
+    expectDeterminantsAgree(pointMatrix(c2, true), c2);
+    expectDeterminantsAgree(pointMatrix(c2, false), c2);
     ASSERT_EQ(refInSphere(c2), geoInSphere(c2)) << describe(c2, nullptr);
+    if (it < 12) {
+      const Config e3 = randomConfig(g, 3, 5, true, 1000);
+      expectDeterminantsAgree(pointMatrix(e3, true), e3);
+      ASSERT_EQ(refInSphere(e3), geoInSphere(e3)) << describe(e3, nullptr);
+      const Config d3 = cosphericalConfig(g, 3, 40);
+      expectDeterminantsAgree(pointMatrix(d3, true), d3);
+      expectDeterminantsAgree(pointMatrix(d3, false), d3);
+      const Config d2 = degenerateOrientConfig(g, 3, 40, 30);
+      expectDeterminantsAgree(pointMatrix(d2, false), d2);
+    }
     const Config cp = randomCoplanarConfig(g, rexp);
     ASSERT_TRUE(refCoplanar(cp));
     ASSERT_EQ(refCoplanarIncircle(cp), geoCoplanarIncircle(cp)) << describe(cp, nullptr);
   }
-  for (int it = 0; it < 100; ++it) {
+  for (int it = 0; it < 60; ++it) {
     const Config cs = cosphericalConfig(g, 3, 20);
     if (refOrient(cs) != 0) {
       ASSERT_EQ(geoInSphere(cs), 0);
@@ -1357,10 +1435,10 @@ TEST(CoplanarIncircle, ZeroAndPerturbedRuleOnCocircularLattice)
 
 // Consequence of the rule: a co-spherical query point whose id is the largest is outside
 // (-1) when the others are positively oriented (and for coplanarIncircle: always).
-TEST(Insphere, PerturbedQueryWithLargestIdIsOutside)
+TEST(PerturbedPredicates, QueryWithLargestIdIsOutside)
 {
   Rng g(307);
-  Checker ck("Insphere.PerturbedQueryWithLargestIdIsOutside");
+  Checker ck("PerturbedPredicates.QueryWithLargestIdIsOutside");
   int done = 0;
   while (done < 500) {
     Config cf = cosphericalConfig(g, 3, randInt(g, 0, 30));
@@ -1465,7 +1543,8 @@ refPred(Pred p, const Config& cf)
 int
 refPerturbed(Pred p, const Config& cf, const Ids& ids)
 {
-  return p == Pred::InSphere ? refInSpherePerturbed(cf, ids) : refCoplanarIncirclePerturbed(cf, ids);
+  return p == Pred::InSphere ? refInSpherePerturbed(cf, ids)
+                             : refCoplanarIncirclePerturbed(cf, ids);
 }
 
 std::string
@@ -1544,8 +1623,11 @@ runScalingTest(Pred p, std::size_t dim, std::uint64_t seed, const std::string& n
       if (std::abs(k) == 990) {
         ck.expect("reference on scaled input", refPred(p, cf), e.sign, cf);
         if (p != Pred::Orient)
-          ck.expect("perturbed reference on scaled input", refPerturbed(p, cf, e.ids),
-                    e.perturbed, cf, &e.ids);
+          ck.expect("perturbed reference on scaled input",
+                    refPerturbed(p, cf, e.ids),
+                    e.perturbed,
+                    cf,
+                    &e.ids);
       }
     }
   }
@@ -1846,8 +1928,7 @@ TEST(Collinear3d, MatchesRationalOnCollinearAndUlpOff)
       Config dup = randomConfig(g, 3, 3, true);
       for (std::size_t k = 0; k < 3; ++k)
         dup.p(2)[k] = dup.p(0)[k];
-      ck.expect("duplicate points", pr::collinear3d(dup.p(0), dup.p(1), dup.p(2)) ? 1 : 0, 1,
-                dup);
+      ck.expect("duplicate points", pr::collinear3d(dup.p(0), dup.p(1), dup.p(2)) ? 1 : 0, 1, dup);
       check(extremeConfig(g, Pred::Orient, 3, it % 40 == 0 ? 0 : 1));
     }
   }
@@ -1880,10 +1961,8 @@ TEST(HarnessSelfTest, DetectsDeliberatelyWrongReference)
   EXPECT_NONFATAL_FAILURE(
       {
         Checker ck("HarnessSelfTest (expected to fail once)");
-        ck.expect("orient3d vs negated reference",
-                  callOrient(cf, Stage::Adaptive),
-                  -refOrient(cf),
-                  cf);
+        ck.expect(
+            "orient3d vs negated reference", callOrient(cf, Stage::Adaptive), -refOrient(cf), cf);
       },
       "orient3d vs negated reference mismatch");
 

@@ -190,12 +190,17 @@ public:
   std::size_t
   memoryBytes() const;
 
-  /** \brief Number of cells visited by the point-location walks of the last
-   * build (for benchmarks). */
-  std::uint64_t
-  walkSteps() const
+  /** \brief Work counters of the last build (for benchmarks). */
+  struct BuildStats
   {
-    return walk_steps_;
+    std::uint64_t walk_steps = 0;     ///< cells visited by the point-location walks
+    std::uint64_t conflict_cells = 0; ///< cells removed by insertions (cavity sizes)
+    std::uint64_t new_cells = 0;      ///< cells created by insertions
+  };
+  const BuildStats&
+  buildStats() const
+  {
+    return stats_;
   }
 
 private:
@@ -210,7 +215,7 @@ private:
   BigArray<std::uint32_t> cells_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> duplicates_;
   std::size_t num_vertices_ = 0;
-  std::uint64_t walk_steps_ = 0;
+  BuildStats stats_;
   DelaunayStatus status_;
 };
 

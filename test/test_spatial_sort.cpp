@@ -1,0 +1,72 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+// The insertion order: the Hilbert key is a curve (consecutive cells are
+// face-adjacent), and the BRIO order is a permutation, deterministic.
+
+#include "spatial_sort.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <random>
+#include <tuple>
+#include <vector>
+
+using pcl_gamma::detail::brioHilbertOrder;
+using pcl_gamma::detail::hilbertKey3;
+
+// Sorting all cells of a 2^k grid (scaled to the top bits of the 21-bit
+// range) by key must visit them as a path of unit steps: that is what makes
+// it a Hilbert curve and not just some bijection.
+TEST(HilbertKey, VisitsA16CubedGridInUnitSteps)
+{
+  constexpr int k = 16;
+  constexpr int shift = 21 - 4;
+  std::vector<std::tuple<std::uint64_t, int, int, int>> cells;
+  for (int x = 0; x < k; ++x)
+    for (int y = 0; y < k; ++y)
+      for (int z = 0; z < k; ++z)
+        cells.emplace_back(hilbertKey3(std::uint32_t(x) << shift, std::uint32_t(y) << shift,
+                                       std::uint32_t(z) << shift),
+                           x, y, z);
+  std::sort(cells.begin(), cells.end());
+  for (std::size_t i = 1; i < cells.size(); ++i) {
+    ASSERT_NE(std::get<0>(cells[i - 1]), std::get<0>(cells[i])) << "keys must be distinct";
+    const int d = std::abs(std::get<1>(cells[i]) - std::get<1>(cells[i - 1])) +
+                  std::abs(std::get<2>(cells[i]) - std::get<2>(cells[i - 1])) +
+                  std::abs(std::get<3>(cells[i]) - std::get<3>(cells[i - 1]));
+    ASSERT_EQ(d, 1) << "step " << i;
+  }
+}
+
+// The order is a permutation of 0..n-1 and the same for the same input.
+TEST(BrioHilbertOrder, IsADeterministicPermutation)
+{
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> xyz(3 * 5000);
+  for (double& v : xyz)
+    v = u(rng);
+  const auto a = brioHilbertOrder(xyz.data(), 5000);
+  const auto b = brioHilbertOrder(xyz.data(), 5000);
+  EXPECT_EQ(a, b);
+  std::vector<std::uint32_t> sorted = a;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::uint32_t i = 0; i < 5000; ++i)
+    ASSERT_EQ(sorted[i], i);
+}
+
+// Degenerate extents (all points equal, a flat set) still give a permutation.
+TEST(BrioHilbertOrder, HandlesZeroExtent)
+{
+  const std::vector<double> same(3 * 10, 1.5);
+  const auto order = brioHilbertOrder(same.data(), 10);
+  std::vector<std::uint32_t> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::uint32_t i = 0; i < 10; ++i)
+    EXPECT_EQ(sorted[i], i);
+  EXPECT_TRUE(brioHilbertOrder(nullptr, 0).empty());
+}
