@@ -52,6 +52,26 @@ private:
     cells_.clear();
     return false;
   }
+  /** Fails with \a code, unless fewer than 4 distinct points explain it
+   * better (the answer must depend on the distinct points only). */
+  bool
+  failDegenerate(std::vector<std::uint32_t> order, DelaunayStatus::Code code,
+                 const std::string& message)
+  {
+    auto less = [&](std::uint32_t a, std::uint32_t b) {
+      return std::lexicographical_compare(pt(a), pt(a) + 3, pt(b), pt(b) + 3);
+    };
+    std::sort(order.begin(), order.end(), less);
+    std::size_t distinct = order.empty() ? 0 : 1;
+    for (std::size_t i = 1; i < order.size(); ++i)
+      distinct += !samePoint(order[i - 1], order[i]);
+    t_.status_.duplicates = order.size() - distinct;
+    if (distinct < 4)
+      return fail(DelaunayStatus::Code::TooFewPoints,
+                  "only " + std::to_string(distinct) +
+                      " distinct points: at least 4 are needed");
+    return fail(code, message);
+  }
   const double*
   pt(std::uint32_t v) const
   {
@@ -148,14 +168,16 @@ DelaunayBuilder::startTetrahedron(std::vector<std::uint32_t>& order)
   std::size_t i1 = 1;
   while (i1 < n && samePoint(order[0], order[i1]))
     ++i1;
-  if (i1 == n)
+  if (i1 == n) {
+    t_.status_.duplicates = n - 1;
     return fail(DelaunayStatus::Code::TooFewPoints,
                 "all points are equal: at least 4 distinct points are needed");
+  }
   std::size_t i2 = i1 + 1;
   while (i2 < n && predicates::collinear3d(pt(order[0]), pt(order[i1]), pt(order[i2])))
     ++i2;
   if (i2 == n)
-    return fail(DelaunayStatus::Code::AllCollinear, "all points lie on one line");
+    return failDegenerate(order, DelaunayStatus::Code::AllCollinear, "all points lie on one line");
   std::size_t i3 = i2 + 1;
   int o = 0;
   for (; i3 < n; ++i3) {
@@ -164,9 +186,9 @@ DelaunayBuilder::startTetrahedron(std::vector<std::uint32_t>& order)
       break;
   }
   if (i3 == n)
-    return fail(DelaunayStatus::Code::AllCoplanar,
-                "all points lie in one plane: a 3D tetrahedrization needs a volume "
-                "(use the 2D mode for planar input)");
+    return failDegenerate(order, DelaunayStatus::Code::AllCoplanar,
+                          "all points lie in one plane: a 3D tetrahedrization needs a volume "
+                          "(use the 2D mode for planar input)");
   std::uint32_t v[4] = {order[0], order[i1], order[i2], order[i3]};
   if (o < 0)
     std::swap(v[1], v[2]);

@@ -14,11 +14,9 @@ function(pcl_gamma_add_gtest name)
 endfunction()
 
 pcl_gamma_add_gtest(test_spatial_sort test_spatial_sort.cpp)
-foreach(t test_predicates test_delaunay3d)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp) # TEMPORARY while the files are written
-    pcl_gamma_add_gtest(${t} ${t}.cpp)
-  endif()
-endforeach()
+pcl_gamma_add_gtest(test_predicates test_predicates.cpp)
+pcl_gamma_add_gtest(test_delaunay3d test_delaunay3d.cpp)
+pcl_gamma_add_gtest(test_delaunay3d_validate test_delaunay3d_validate.cpp)
 
 # package.xml must parse with catkin_pkg (python3-catkin-pkg is a Debian
 # package for the system python, hence /usr/bin/python3).

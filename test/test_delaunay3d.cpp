@@ -17,7 +17,10 @@
 #pragma GCC diagnostic ignored "-Wsign-conversion"
 #pragma GCC diagnostic ignored "-Wshadow"
 #pragma GCC diagnostic ignored "-Wpedantic"
+#if defined(__GNUC__) && !defined(__clang__)
+// GCC 12 -O2 false positive inside boost::rational<cpp_int>::normalize().
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <boost/multiprecision/cpp_int.hpp>
 #pragma GCC diagnostic pop
 
@@ -1175,7 +1178,7 @@ TEST(Delaunay3DValid, NearlyCoplanar)
   buildAndCheck(nearlyCoplanar(1000, 6));
 }
 
-// Random points on five parallel planes: exactly co-planar layers.
+// Random points on parallel planes: exactly co-planar layers (the small set also exactly checked).
 TEST(Delaunay3DValid, ParallelPlanes)
 {
   buildAndCheck(parallelPlanes(5, 200, 7));

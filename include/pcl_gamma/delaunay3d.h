@@ -205,6 +205,7 @@ public:
 
 private:
   friend class DelaunayBuilder;
+  friend struct Delaunay3DTestAccess; // tests corrupt a copy to see validate() fail
 
   template <class T>
   using BigArray = std::vector<T, detail::BigArrayAllocator<T>>;
