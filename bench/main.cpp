@@ -24,6 +24,11 @@
 #include <string>
 #include <vector>
 
+#if defined(__linux__)
+#include <sys/wait.h>
+#include <unistd.h>
+#endif
+
 #ifdef __GLIBC__
 #include <climits>
 #include <malloc.h>
@@ -40,10 +45,11 @@ const char* const kUsage =
     "  pcl_gamma_bench delaunay FILE.xyz [--repeat N] [--vs-cgal] [--warm-heap]\n"
     "      Tetrahedrize the points of FILE.xyz and print one JSON line:\n"
     "      {\"tool\":\"pcl_gamma\",\"points\":P,\"cells\":C,\"seconds\":S,\n"
-    "       \"bytes_per_point\":B,\"heap_bytes_per_point\":H}\n"
+    "       \"bytes_per_point\":B,\"rss_bytes_per_point\":R}\n"
     "      seconds: the build only, median of N runs (default 1). cells: finite\n"
-    "      tetrahedra. bytes_per_point: memoryBytes()/P. heap_bytes_per_point:\n"
-    "      growth of the malloc heap in use across the build, per point.\n"
+    "      tetrahedra. bytes_per_point: memoryBytes()/P (CGAL: its containers'\n"
+    "      capacity). rss_bytes_per_point: growth of resident anonymous memory\n"
+    "      across one build in a freshly forked child, per point.\n"
     "      --vs-cgal: also run CGAL's Delaunay_triangulation_3 (Epick, range\n"
     "      insertion) on the same points, alternating with ours, and print its\n"
     "      line and a line of ratios (ours / CGAL).\n"
@@ -267,25 +273,60 @@ runGen(int argc, char** argv)
 // ---------------------------------------------------------------------------
 // Measurement.
 
-/**
- * \brief Bytes of heap in use: what malloc has handed out and not been given
- * back, or -1 when this C library has no mallinfo2().
- *
- * This is glibc's mallinfo2() uordblks (bytes in use in the arenas, summed over
- * all arenas) plus hblkhd (bytes in chunks glibc serves directly with mmap).
- * uordblks alone would miss large blocks: a request above M_MMAP_THRESHOLD
- * (128 KiB at start, raised dynamically up to 32 MiB) is mmapped and counted
- * only in hblkhd. Allocator headers and rounding are included, which is the
- * point: this is what the process really retains, next to memoryBytes(), which
- * is the structure's own count of its arrays' capacities.
- */
+/** \brief The process's anonymous resident memory (RssAnon of
+ * /proc/self/status) in bytes, or -1 where it cannot be read. */
 long long
-heapInUse()
+rssAnon()
 {
-#ifdef PCL_GAMMA_BENCH_HAVE_MALLINFO2
-  const struct mallinfo2 mi = mallinfo2();
-  return static_cast<long long>(mi.uordblks + mi.hblkhd);
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (!f)
+    return -1;
+  char line[256];
+  long long kb = -1;
+  while (std::fgets(line, sizeof line, f))
+    if (std::sscanf(line, "RssAnon: %lld kB", &kb) == 1)
+      break;
+  std::fclose(f);
+  return kb < 0 ? -1 : kb * 1024;
+}
+
+/**
+ * \brief Growth of resident anonymous memory across one build, measured in a
+ * child process forked for it (so every tool starts from the same state and
+ * no memory freed by an earlier run is reused), with the structure alive.
+ * This counts what the build really touches, whichever way it allocates
+ * (malloc'd blocks, CGAL's containers, pcl_gamma's own mappings). Returns -1
+ * where fork or /proc is not available.
+ */
+template <class Build>
+long long
+forkedRssGrowth(Build build)
+{
+#if defined(__linux__)
+  int fd[2];
+  if (pipe(fd) != 0)
+    return -1;
+  const pid_t pid = fork();
+  if (pid < 0)
+    return -1;
+  if (pid == 0) {
+    close(fd[0]);
+    const long long before = rssAnon();
+    const long long after = build(); // returns rssAnon() with the structure alive
+    const long long growth = before < 0 || after < 0 ? -1 : after - before;
+    const ssize_t written = write(fd[1], &growth, sizeof growth);
+    _exit(written == sizeof growth ? 0 : 1);
+  }
+  close(fd[1]);
+  long long growth = -1;
+  if (read(fd[0], &growth, sizeof growth) != sizeof growth)
+    growth = -1;
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return growth;
 #else
+  (void)build;
   return -1;
 #endif
 }
@@ -332,20 +373,19 @@ jsonNumber(double x)
 struct Runs
 {
   std::vector<double> seconds;
-  std::vector<double> bytes;      // structure's own count, per run
-  std::vector<double> heap_bytes; // heap growth across the build, per run
-  std::size_t cells = 0;          // finite cells of the last run
-  bool cells_stable = true;       // same count in every run
+  std::vector<double> bytes;  // structure's own count, per run
+  long long rss_growth = -1;  // see forkedRssGrowth
+  std::size_t cells = 0;      // finite cells of the last run
+  bool cells_stable = true;   // same count in every run
 
   void
-  add(double s, std::size_t c, std::size_t mem, long long heap_before, long long heap_after)
+  add(double s, std::size_t c, std::size_t mem)
   {
     if (!seconds.empty() && c != cells)
       cells_stable = false;
     seconds.push_back(s);
     cells = c;
     bytes.push_back(double(mem));
-    heap_bytes.push_back(heap_before < 0 ? std::nan("") : double(heap_after - heap_before));
   }
 };
 
@@ -353,23 +393,24 @@ struct Summary
 {
   double seconds;
   double bytes_per_point;
-  double heap_bytes_per_point;
+  double rss_bytes_per_point;
 };
 
 Summary
 summarize(const Runs& r, std::size_t points)
 {
   const double p = double(points);
-  return {median(r.seconds), median(r.bytes) / p, median(r.heap_bytes) / p};
+  return {median(r.seconds), median(r.bytes) / p,
+          r.rss_growth < 0 ? std::nan("") : double(r.rss_growth) / p};
 }
 
 void
 printTool(const char* tool, std::size_t points, std::size_t cells, const Summary& s)
 {
   std::printf("{\"tool\":\"%s\",\"points\":%zu,\"cells\":%zu,\"seconds\":%s,"
-              "\"bytes_per_point\":%s,\"heap_bytes_per_point\":%s}\n",
+              "\"bytes_per_point\":%s,\"rss_bytes_per_point\":%s}\n",
               tool, points, cells, jsonNumber(s.seconds).c_str(),
-              jsonNumber(s.bytes_per_point).c_str(), jsonNumber(s.heap_bytes_per_point).c_str());
+              jsonNumber(s.bytes_per_point).c_str(), jsonNumber(s.rss_bytes_per_point).c_str());
 }
 
 using Clock = std::chrono::steady_clock;
@@ -436,32 +477,39 @@ runDelaunay(int argc, char** argv)
   if (vs_cgal)
     peer.reset(new pcl_gamma_bench::CgalPeer(xyz));
 
-  // Runs alternate (ours, CGAL, ours, CGAL, ...) so that both see the same
-  // machine state on average. Each timed region is the build alone; the heap
-  // is read right before and right after it, with the structure still alive,
-  // and the structure is destroyed only after that.
+  // Memory first, each tool in its own forked child (see forkedRssGrowth).
   Runs ours, cgal;
+  ours.rss_growth = forkedRssGrowth([&]() {
+    pcl_gamma::Delaunay3D dt;
+    dt.build(xyz.data(), n);
+    return rssAnon();
+  });
+  if (peer)
+    cgal.rss_growth = forkedRssGrowth([&]() {
+      peer->build();
+      return rssAnon();
+    });
+
+  // Runs alternate (ours, CGAL, ours, CGAL, ...) so that both see the same
+  // machine state on average. Each timed region is the build alone; the
+  // structure is destroyed after it, outside the timed region.
   std::size_t cgal_vertices = 0;
   for (long r = 0; r < repeat; ++r) {
     {
       pcl_gamma::Delaunay3D dt;
-      const long long h0 = heapInUse();
       const Clock::time_point t0 = Clock::now();
       const bool ok = dt.build(xyz.data(), n);
       const double s = secondsSince(t0);
-      const long long h1 = heapInUse();
       if (!ok)
         return fail("delaunay: build failed on '" + path + "': " + dt.status().message);
-      ours.add(s, dt.numFiniteCells(), dt.memoryBytes(), h0, h1);
+      ours.add(s, dt.numFiniteCells(), dt.memoryBytes());
     }
     if (peer) {
       peer->clear();
-      const long long h0 = heapInUse();
       const Clock::time_point t0 = Clock::now();
       peer->build();
       const double s = secondsSince(t0);
-      const long long h1 = heapInUse();
-      cgal.add(s, peer->numFiniteCells(), peer->memoryBytes(), h0, h1);
+      cgal.add(s, peer->numFiniteCells(), peer->memoryBytes());
       cgal_vertices = peer->numVertices();
       peer->clear();
     }
@@ -477,10 +525,10 @@ runDelaunay(int argc, char** argv)
     printTool("cgal", n, cgal.cells, s_cgal);
     const bool equal = ours.cells == cgal.cells;
     std::printf("{\"ratio_seconds\":%s,\"ratio_bytes_per_point\":%s,"
-                "\"ratio_heap_bytes_per_point\":%s,\"cells_equal\":%s}\n",
+                "\"ratio_rss_bytes_per_point\":%s,\"cells_equal\":%s}\n",
                 jsonNumber(s_ours.seconds / s_cgal.seconds).c_str(),
                 jsonNumber(s_ours.bytes_per_point / s_cgal.bytes_per_point).c_str(),
-                jsonNumber(s_ours.heap_bytes_per_point / s_cgal.heap_bytes_per_point).c_str(),
+                jsonNumber(s_ours.rss_bytes_per_point / s_cgal.rss_bytes_per_point).c_str(),
                 equal ? "true" : "false");
     if (!equal)
       std::fprintf(stderr,

@@ -50,6 +50,7 @@ private:
     t_.status_.code = code;
     t_.status_.message = message;
     cells_.clear();
+    cells_.shrink_to_fit();
     return false;
   }
   /** Fails with \a code, unless fewer than 4 distinct points explain it
@@ -97,7 +98,8 @@ private:
       return c;
     }
     if (8 * (num_cells_ + 1) > cells_.size()) {
-      // Grow by 1/8 rather than doubling: memory per point is a goal.
+      // Grow by 1/8 rather than doubling: memory per point is a goal, and
+      // realloc of a large block moves pages instead of copying them.
       cells_.resize(cells_.size() + cells_.size() / 8 + 8 * 64);
     }
     return static_cast<std::uint32_t>(num_cells_++);
@@ -438,10 +440,7 @@ DelaunayBuilder::compact()
   num_cells_ = live_end;
   free_.clear();
   cells_.resize(8 * num_cells_);
-  // Trimming copies the array: worth it only when much is unused (surface
-  // samples have about 6 cells per point, uniform volumes 6.8).
-  if (cells_.capacity() > cells_.size() + cells_.size() / 16)
-    cells_.shrink_to_fit();
+  cells_.shrink_to_fit();
 }
 
 void
@@ -501,9 +500,10 @@ DelaunayBuilder::run()
 
   std::vector<std::uint32_t> order = detail::brioHilbertOrder(xyz, n);
   local_.assign(n + 1, 0);
-  // Uniform points give about 6.8 cells per point (24 pi^2 / 35 finite ones,
-  // plus the hull); surface samples fewer. Reserve that, trim at the end.
-  cells_.resize(8 * (n * 68 / 10 + 64));
+  // Surface samples give about 6 cells per point, uniform volumes 6.8
+  // (24 pi^2 / 35 finite ones, plus the hull). Start with the smaller; growth
+  // and the final trim are cheap (see FlatArray).
+  cells_.resize(8 * (n * 6 + 64));
   if (!startTetrahedron(order))
     return false;
   std::size_t inserted = 4;

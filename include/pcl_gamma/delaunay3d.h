@@ -4,7 +4,7 @@
  */
 #pragma once
 
-#include <pcl_gamma/detail/big_array_allocator.h>
+#include <pcl_gamma/detail/flat_array.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -208,7 +208,7 @@ private:
   friend struct Delaunay3DTestAccess; // tests corrupt a copy to see validate() fail
 
   template <class T>
-  using BigArray = std::vector<T, detail::BigArrayAllocator<T>>;
+  using BigArray = detail::FlatArray<T>;
 
   BigArray<double> coords_; // 3 per input point
   // 8 per cell, so that one cell is half a cache line: its 4 vertices, then
