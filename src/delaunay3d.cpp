@@ -37,7 +37,7 @@ class DelaunayBuilder
 {
 public:
   explicit DelaunayBuilder(Delaunay3D& t)
-  : t_(t), cells_(t.cells_), conflict_(t.coords_.data(), t.numPoints())
+  : t_(t), cells_(t.cells_), conflict_(nullptr, 0)
   {}
 
   bool
@@ -160,6 +160,8 @@ private:
   std::vector<std::uint64_t> pairs_ = std::vector<std::uint64_t>(kLocal * kLocal, 0);
   std::uint32_t stamp_ = 0;
   std::unordered_map<std::uint32_t, std::uint32_t> relabeled_; // vertex -> earlier duplicate
+  std::vector<std::uint32_t> order_; // insertion rank -> input index
+  detail::FlatArray<double> sorted_; // the points in insertion order
 };
 
 bool
@@ -279,6 +281,9 @@ DelaunayBuilder::insert(std::uint32_t p, std::uint32_t located)
   while (!stack_.empty()) {
     const std::uint32_t c = stack_.back();
     stack_.pop_back();
+    // The neighbours are likely cache misses: start all four loads at once.
+    for (int i = 0; i < 4; ++i)
+      __builtin_prefetch(cell(cell(c)[4 + i] >> 2));
     for (int i = 0; i < 4; ++i) {
       const std::uint32_t adj = cell(c)[4 + i];
       const std::uint32_t n = adj >> 2;
@@ -446,17 +451,18 @@ DelaunayBuilder::compact()
 void
 DelaunayBuilder::mergeDuplicate(std::uint32_t p, std::uint32_t located, int j)
 {
+  // Vertex ids in the cells are insertion ranks; order_ maps them to input.
   const std::uint32_t v = cell(located)[j];
-  if (p > v) {
-    t_.duplicates_.emplace_back(p, v);
+  if (order_[p] > order_[v]) {
+    t_.duplicates_.emplace_back(order_[p], order_[v]);
     return;
   }
   // p comes first in input order: it becomes the vertex and v its duplicate
   // (DESIGN §4: the mesh references the first point of each group). The
   // perturbation depends on coordinates only, so relabelling keeps the
   // tetrahedrization Delaunay. Walk the star of v through faces containing v.
-  t_.duplicates_.emplace_back(v, p);
-  relabeled_[v] = p;
+  t_.duplicates_.emplace_back(order_[v], order_[p]);
+  relabeled_[order_[v]] = order_[p];
   stack_.assign(1, located);
   conflicts_.assign(1, located);
   cell(located)[0] |= kMark;
@@ -498,7 +504,18 @@ DelaunayBuilder::run()
     return fail(DelaunayStatus::Code::TooManyPoints,
                 "at most " + std::to_string(Delaunay3D::kMaxPoints) + " points are supported");
 
-  std::vector<std::uint32_t> order = detail::brioHilbertOrder(xyz, n);
+  // Work on a copy of the points in insertion order, with insertion ranks as
+  // vertex ids: points that are close in space are then close in memory,
+  // which is where most of the time goes (cache misses). Ids are mapped back
+  // to input indices at the end.
+  order_ = detail::brioHilbertOrder(xyz, n);
+  sorted_.resize(3 * n);
+  for (std::size_t r = 0; r < n; ++r)
+    std::memcpy(&sorted_[3 * r], &xyz[3 * std::size_t(order_[r])], 3 * sizeof(double));
+  conflict_ = detail::ConflictTest(sorted_.data(), n);
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t r = 0; r < n; ++r)
+    order[r] = static_cast<std::uint32_t>(r);
   local_.assign(n + 1, 0);
   // Surface samples give about 6 cells per point, uniform volumes 6.8
   // (24 pi^2 / 35 finite ones, plus the hull). Start with the smaller; growth
@@ -523,6 +540,10 @@ DelaunayBuilder::run()
     ++inserted;
   }
   compact();
+  for (std::size_t i = 0; i < cells_.size(); i += 8)
+    for (int j = 0; j < 4; ++j)
+      if (cells_[i + j] != kInf)
+        cells_[i + j] = order_[cells_[i + j]];
   // Point every duplicate at the final representative of its group.
   for (auto& d : t_.duplicates_)
     while (relabeled_.count(d.second))
