@@ -90,8 +90,7 @@ namespace pcl_gamma_bench
 {
 
 struct CgalPeer::Impl
-{
-};
+{};
 
 bool
 cgalAvailable()
@@ -111,13 +110,11 @@ CgalPeer::~CgalPeer() = default;
 
 void
 CgalPeer::build()
-{
-}
+{}
 
 void
 CgalPeer::clear()
-{
-}
+{}
 
 std::size_t
 CgalPeer::numFiniteCells() const

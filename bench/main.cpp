@@ -30,8 +30,9 @@
 #endif
 
 #ifdef __GLIBC__
-#include <climits>
 #include <malloc.h>
+
+#include <climits>
 #if __GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33)
 #define PCL_GAMMA_BENCH_HAVE_MALLINFO2 1
 #endif
@@ -103,7 +104,8 @@ public:
       u = 2.0 * uniform() - 1.0;
       v = 2.0 * uniform() - 1.0;
       s = u * u + v * v;
-    } while (s >= 1.0 || s == 0.0);
+    }
+    while (s >= 1.0 || s == 0.0);
     const double f = std::sqrt(-2.0 * std::log(s) / s);
     spare_ = v * f;
     has_spare_ = true;
@@ -131,7 +133,8 @@ public:
       for (int i = 0; i < 3; ++i)
         d[i] = gaussian();
       len2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    } while (len2 < 1e-200);
+    }
+    while (len2 < 1e-200);
     const double len = std::sqrt(len2);
     for (int i = 0; i < 3; ++i)
       d[i] /= len;
@@ -265,8 +268,11 @@ runGen(int argc, char** argv)
   std::string error;
   if (!pcl_gamma::writeXyz(path, xyz, &error))
     return fail("gen: " + error);
-  std::fprintf(stderr, "pcl_gamma_bench: wrote %zu points%s to %s\n", xyz.size() / 3,
-               note.c_str(), path.c_str());
+  std::fprintf(stderr,
+               "pcl_gamma_bench: wrote %zu points%s to %s\n",
+               xyz.size() / 3,
+               note.c_str(),
+               path.c_str());
   return 0;
 }
 
@@ -373,10 +379,10 @@ jsonNumber(double x)
 struct Runs
 {
   std::vector<double> seconds;
-  std::vector<double> bytes;  // structure's own count, per run
-  long long rss_growth = -1;  // see forkedRssGrowth
-  std::size_t cells = 0;      // finite cells of the last run
-  bool cells_stable = true;   // same count in every run
+  std::vector<double> bytes; // structure's own count, per run
+  long long rss_growth = -1; // see forkedRssGrowth
+  std::size_t cells = 0;     // finite cells of the last run
+  bool cells_stable = true;  // same count in every run
 
   void
   add(double s, std::size_t c, std::size_t mem)
@@ -400,7 +406,8 @@ Summary
 summarize(const Runs& r, std::size_t points)
 {
   const double p = double(points);
-  return {median(r.seconds), median(r.bytes) / p,
+  return {median(r.seconds),
+          median(r.bytes) / p,
           r.rss_growth < 0 ? std::nan("") : double(r.rss_growth) / p};
 }
 
@@ -409,8 +416,12 @@ printTool(const char* tool, std::size_t points, std::size_t cells, const Summary
 {
   std::printf("{\"tool\":\"%s\",\"points\":%zu,\"cells\":%zu,\"seconds\":%s,"
               "\"bytes_per_point\":%s,\"rss_bytes_per_point\":%s}\n",
-              tool, points, cells, jsonNumber(s.seconds).c_str(),
-              jsonNumber(s.bytes_per_point).c_str(), jsonNumber(s.rss_bytes_per_point).c_str());
+              tool,
+              points,
+              cells,
+              jsonNumber(s.seconds).c_str(),
+              jsonNumber(s.bytes_per_point).c_str(),
+              jsonNumber(s.rss_bytes_per_point).c_str());
 }
 
 using Clock = std::chrono::steady_clock;
@@ -436,8 +447,8 @@ runDelaunay(int argc, char** argv)
       char* end = nullptr;
       repeat = std::strtol(argv[++i], &end, 10);
       if (end == argv[i] || *end != '\0' || repeat < 1 || repeat > 1000000)
-        return fail(std::string("delaunay: --repeat must be a positive integer, got '") +
-                    argv[i] + "'");
+        return fail(std::string("delaunay: --repeat must be a positive integer, got '") + argv[i] +
+                    "'");
     }
     else if (arg == "--vs-cgal")
       vs_cgal = true;
@@ -459,8 +470,9 @@ runDelaunay(int argc, char** argv)
   if (warm_heap && !keepHeapWarm())
     return fail("delaunay: --warm-heap: not supported with this C library (needs glibc)");
 #ifndef NDEBUG
-  std::fprintf(stderr, "pcl_gamma_bench: warning: built without NDEBUG (not a Release "
-                       "build); the timings are not representative\n");
+  std::fprintf(stderr,
+               "pcl_gamma_bench: warning: built without NDEBUG (not a Release "
+               "build); the timings are not representative\n");
 #endif
 
   std::vector<double> xyz;
@@ -518,8 +530,9 @@ runDelaunay(int argc, char** argv)
   const Summary s_ours = summarize(ours, n);
   printTool("pcl_gamma", n, ours.cells, s_ours);
   if (!ours.cells_stable)
-    std::fprintf(stderr, "pcl_gamma_bench: warning: pcl_gamma's cell count changed between "
-                         "runs (the last is printed)\n");
+    std::fprintf(stderr,
+                 "pcl_gamma_bench: warning: pcl_gamma's cell count changed between "
+                 "runs (the last is printed)\n");
   if (peer) {
     const Summary s_cgal = summarize(cgal, n);
     printTool("cgal", n, cgal.cells, s_cgal);
@@ -536,7 +549,9 @@ runDelaunay(int argc, char** argv)
                    "(%zu CGAL vertices). In general position they must be equal; with "
                    "co-spherical points (a grid) the Delaunay tetrahedrization is not unique "
                    "and the two symbolic perturbations may pick different ones\n",
-                   ours.cells, cgal.cells, cgal_vertices);
+                   ours.cells,
+                   cgal.cells,
+                   cgal_vertices);
   }
   std::fflush(stdout);
   return 0;

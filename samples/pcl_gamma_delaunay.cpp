@@ -13,12 +13,12 @@
 #include <pcl_gamma/delaunay3d.h>
 #include <pcl_gamma/xyz_io.h>
 
-#include <pcl/PolygonMesh.h>
 #include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
+#include <pcl/PolygonMesh.h>
 
 #include <chrono>
 #include <cmath>
@@ -32,12 +32,15 @@ namespace
 bool
 endsWith(const std::string& s, const std::string& suffix)
 {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 /** Loads finite points as x,y,z triples; returns false with a message. */
 bool
-loadPoints(const std::string& path, std::vector<double>& xyz, std::size_t& skipped,
+loadPoints(const std::string& path,
+           std::vector<double>& xyz,
+           std::size_t& skipped,
            std::string& error)
 {
   skipped = 0;
@@ -127,9 +130,15 @@ main(int argc, char** argv)
   }
   std::printf("%s: %zu points, %zu non-finite skipped, %zu duplicates merged, "
               "%zu tetrahedra, %zu hull faces, %.3f s\n",
-              input.c_str(), dt.numPoints(), skipped, dt.status().duplicates,
-              dt.numFiniteCells(), dt.numHullFaces(), seconds);
-  std::printf("wrote the convex hull mesh to %s (view it with: pcl_viewer %s)\n", output.c_str(),
+              input.c_str(),
+              dt.numPoints(),
+              skipped,
+              dt.status().duplicates,
+              dt.numFiniteCells(),
+              dt.numHullFaces(),
+              seconds);
+  std::printf("wrote the convex hull mesh to %s (view it with: pcl_viewer %s)\n",
+              output.c_str(),
               output.c_str());
   return 0;
 }

@@ -7,11 +7,11 @@
 // only does combinatorics on the flat cell array. The structure's queries and
 // validate() are in delaunay3d_queries.cpp.
 
-#include <pcl_gamma/delaunay3d.h>
-#include <pcl_gamma/predicates.h>
-
 #include "delaunay3d_conflict.h"
 #include "spatial_sort.h"
+
+#include <pcl_gamma/delaunay3d.h>
+#include <pcl_gamma/predicates.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,7 +27,7 @@ namespace
 constexpr std::uint32_t kInf = Delaunay3D::kInfinite;
 constexpr std::uint32_t kMark = 0x80000000u;    // in conflict: flag on vertex 0 of a cell
 constexpr std::uint32_t kChecked = 0x80000000u; // tested, not in conflict: on vertex 1
-constexpr std::uint32_t kDead = 0xffffffffu; // vertex 0 of a freed cell
+constexpr std::uint32_t kDead = 0xffffffffu;    // vertex 0 of a freed cell
 
 } // namespace
 
@@ -36,9 +36,7 @@ constexpr std::uint32_t kDead = 0xffffffffu; // vertex 0 of a freed cell
 class DelaunayBuilder
 {
 public:
-  explicit DelaunayBuilder(Delaunay3D& t)
-  : t_(t), cells_(t.cells_), conflict_(nullptr, 0)
-  {}
+  explicit DelaunayBuilder(Delaunay3D& t) : t_(t), cells_(t.cells_), conflict_(nullptr, 0) {}
 
   bool
   run();
@@ -56,7 +54,8 @@ private:
   /** Fails with \a code, unless fewer than 4 distinct points explain it
    * better (the answer must depend on the distinct points only). */
   bool
-  failDegenerate(std::vector<std::uint32_t> order, DelaunayStatus::Code code,
+  failDegenerate(std::vector<std::uint32_t> order,
+                 DelaunayStatus::Code code,
                  const std::string& message)
   {
     auto less = [&](std::uint32_t a, std::uint32_t b) {
@@ -69,8 +68,7 @@ private:
     t_.status_.duplicates = order.size() - distinct;
     if (distinct < 4)
       return fail(DelaunayStatus::Code::TooFewPoints,
-                  "only " + std::to_string(distinct) +
-                      " distinct points: at least 4 are needed");
+                  "only " + std::to_string(distinct) + " distinct points: at least 4 are needed");
     return fail(code, message);
   }
   const double*
@@ -155,13 +153,13 @@ private:
   };
   std::vector<EdgeSlot> edges_;
   static constexpr std::size_t kLocal = 64;
-  std::vector<std::uint32_t> local_;          // point (or N for kInf) -> local index
-  std::uint32_t local_vertex_[kLocal];        // local index -> point
+  std::vector<std::uint32_t> local_;   // point (or N for kInf) -> local index
+  std::uint32_t local_vertex_[kLocal]; // local index -> point
   std::vector<std::uint64_t> pairs_ = std::vector<std::uint64_t>(kLocal * kLocal, 0);
   std::uint32_t stamp_ = 0;
   std::unordered_map<std::uint32_t, std::uint32_t> relabeled_; // vertex -> earlier duplicate
-  std::vector<std::uint32_t> order_; // insertion rank -> input index
-  detail::FlatArray<double> sorted_; // the points in insertion order
+  std::vector<std::uint32_t> order_;                           // insertion rank -> input index
+  detail::FlatArray<double> sorted_;                           // the points in insertion order
 };
 
 bool
@@ -190,7 +188,8 @@ DelaunayBuilder::startTetrahedron(std::vector<std::uint32_t>& order)
       break;
   }
   if (i3 == n)
-    return failDegenerate(order, DelaunayStatus::Code::AllCoplanar,
+    return failDegenerate(order,
+                          DelaunayStatus::Code::AllCoplanar,
                           "all points lie in one plane: a 3D tetrahedrization needs a volume "
                           "(use the 2D mode for planar input)");
   std::uint32_t v[4] = {order[0], order[i1], order[i2], order[i3]};

@@ -9,10 +9,10 @@
 // cell (inside its perturbed circumsphere). Shared by the builder and by
 // Delaunay3D::validate(), so that both answer them the same way.
 
+#include "predicates_internal.h"
+
 #include <pcl_gamma/delaunay3d.h>
 #include <pcl_gamma/predicates.h>
-
-#include "predicates_internal.h"
 
 #include <cstdint>
 
@@ -27,7 +27,8 @@ public:
   /** \a coords: 3 doubles per point; \a n points. The range check of the
    * predicates is done once here for the whole input. */
   ConflictTest(const double* coords, std::size_t n)
-  : coords_(coords), moderate_(predicates::detail::allModerate(coords, 3 * n))
+  : coords_(coords)
+  , moderate_(predicates::detail::allModerate(coords, 3 * n))
   {}
 
   const double*

@@ -4,10 +4,10 @@
  */
 // Queries on a built Delaunay3D, and validate().
 
+#include "delaunay3d_conflict.h"
+
 #include <pcl_gamma/delaunay3d.h>
 #include <pcl_gamma/predicates.h>
-
-#include "delaunay3d_conflict.h"
 
 #include <algorithm>
 #include <sstream>
@@ -52,8 +52,8 @@ Delaunay3D::indexOf(std::uint32_t c, std::uint32_t v) const
 std::uint32_t
 Delaunay3D::representative(std::uint32_t v) const
 {
-  const auto it = std::lower_bound(duplicates_.begin(), duplicates_.end(),
-                                   std::make_pair(v, std::uint32_t(0)));
+  const auto it =
+      std::lower_bound(duplicates_.begin(), duplicates_.end(), std::make_pair(v, std::uint32_t(0)));
   if (it != duplicates_.end() && it->first == v)
     return it->second;
   return v;
@@ -110,7 +110,8 @@ Delaunay3D::cellsAroundEdge(std::uint32_t c, int i, int j) const
     k = indexOf(next, vertex(cur, l));
     l = m;
     cur = next;
-  } while (cur != c && ring.size() <= numCells());
+  }
+  while (cur != c && ring.size() <= numCells());
   return ring;
 }
 
@@ -160,9 +161,10 @@ Delaunay3D::validate(std::string* why) const
     }
     if (infinite > 1)
       return failure(where.str() + "more than one infinite vertex");
-    if (infinite == 0 &&
-        predicates::orient3d(point(vertex(c, 0)), point(vertex(c, 1)), point(vertex(c, 2)),
-                             point(vertex(c, 3))) <= 0)
+    if (infinite == 0 && predicates::orient3d(point(vertex(c, 0)),
+                                              point(vertex(c, 1)),
+                                              point(vertex(c, 2)),
+                                              point(vertex(c, 3))) <= 0)
       return failure(where.str() + "finite cell not positively oriented");
     for (int i = 0; i < 4; ++i) {
       const std::uint32_t n = neighbor(c, i);
@@ -252,8 +254,7 @@ Delaunay3D::validate(std::string* why) const
                                static_cast<long long>(directed.size() / 2) +
                                static_cast<long long>(hull_faces);
   if (hull_euler != 2)
-    return failure("hull Euler characteristic is " + std::to_string(hull_euler) +
-                   ", expected 2");
+    return failure("hull Euler characteristic is " + std::to_string(hull_euler) + ", expected 2");
   return true;
 }
 

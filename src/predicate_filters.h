@@ -87,11 +87,10 @@ orient3dFilterT(const double* a, const double* b, const double* c, const double*
   const F bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
   const F cdxady = cdx * ady, adxcdy = adx * cdy;
   const F adxbdy = adx * bdy, bdxady = bdx * ady;
-  const F det =
-      adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
+  const F det = adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
   const F permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * std::fabs(adz) +
-                           (std::fabs(cdxady) + std::fabs(adxcdy)) * std::fabs(bdz) +
-                           (std::fabs(adxbdy) + std::fabs(bdxady)) * std::fabs(cdz);
+                      (std::fabs(cdxady) + std::fabs(adxcdy)) * std::fabs(bdz) +
+                      (std::fabs(adxbdy) + std::fabs(bdxady)) * std::fabs(cdz);
   const F errbound = filterBound<F>(kOrient3dBoundBase) * permanent;
   if (det > errbound || -det > errbound)
     return det > F(0) ? 1 : -1;
@@ -129,12 +128,14 @@ incircleFilter(const double* a, const double* b, const double* c, const double* 
 
 template <class F>
 inline int
-insphereFilterT(const double* a, const double* b, const double* c, const double* d,
-               const double* e)
+insphereFilterT(const double* a, const double* b, const double* c, const double* d, const double* e)
 {
-  const F aex = F(a[0]) - F(e[0]), bex = F(b[0]) - F(e[0]), cex = F(c[0]) - F(e[0]), dex = F(d[0]) - F(e[0]);
-  const F aey = F(a[1]) - F(e[1]), bey = F(b[1]) - F(e[1]), cey = F(c[1]) - F(e[1]), dey = F(d[1]) - F(e[1]);
-  const F aez = F(a[2]) - F(e[2]), bez = F(b[2]) - F(e[2]), cez = F(c[2]) - F(e[2]), dez = F(d[2]) - F(e[2]);
+  const F aex = F(a[0]) - F(e[0]), bex = F(b[0]) - F(e[0]), cex = F(c[0]) - F(e[0]),
+          dex = F(d[0]) - F(e[0]);
+  const F aey = F(a[1]) - F(e[1]), bey = F(b[1]) - F(e[1]), cey = F(c[1]) - F(e[1]),
+          dey = F(d[1]) - F(e[1]);
+  const F aez = F(a[2]) - F(e[2]), bez = F(b[2]) - F(e[2]), cez = F(c[2]) - F(e[2]),
+          dez = F(d[2]) - F(e[2]);
 
   const F aexbey = aex * bey, bexaey = bex * aey;
   const F bexcey = bex * cey, cexbey = cex * bey;
@@ -157,18 +158,16 @@ insphereFilterT(const double* a, const double* b, const double* c, const double*
 
   const F det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
 
-  const F az = std::fabs(aez), bz = std::fabs(bez), cz = std::fabs(cez),
-               dz = std::fabs(dez);
+  const F az = std::fabs(aez), bz = std::fabs(bez), cz = std::fabs(cez), dz = std::fabs(dez);
   const F pab = std::fabs(aexbey) + std::fabs(bexaey);
   const F pbc = std::fabs(bexcey) + std::fabs(cexbey);
   const F pcd = std::fabs(cexdey) + std::fabs(dexcey);
   const F pda = std::fabs(dexaey) + std::fabs(aexdey);
   const F pac = std::fabs(aexcey) + std::fabs(cexaey);
   const F pbd = std::fabs(bexdey) + std::fabs(dexbey);
-  const F permanent = (pcd * bz + pbd * cz + pbc * dz) * alift +
-                           (pda * cz + pac * dz + pcd * az) * blift +
-                           (pab * dz + pbd * az + pda * bz) * clift +
-                           (pbc * az + pac * bz + pab * cz) * dlift;
+  const F permanent =
+      (pcd * bz + pbd * cz + pbc * dz) * alift + (pda * cz + pac * dz + pcd * az) * blift +
+      (pab * dz + pbd * az + pda * bz) * clift + (pbc * az + pac * bz + pab * cz) * dlift;
   const F errbound = filterBound<F>(kInsphereBoundBase) * permanent;
   if (det > errbound || -det > errbound)
     return det > F(0) ? 1 : -1;
@@ -177,8 +176,7 @@ insphereFilterT(const double* a, const double* b, const double* c, const double*
 
 /** The filter in double. */
 inline int
-insphereFilter(const double* a, const double* b, const double* c, const double* d,
-               const double* e)
+insphereFilter(const double* a, const double* b, const double* c, const double* d, const double* e)
 {
   return insphereFilterT<double>(a, b, c, d, e);
 }

@@ -13,11 +13,11 @@
 //
 // Compile with -ffp-contract=off (see CMakeLists.txt).
 
-#include <pcl_gamma/predicates.h>
-
 #include "expansion.h"
 #include "predicates_dd.h"
 #include "predicates_internal.h"
+
+#include <pcl_gamma/predicates.h>
 
 #include <boost/multiprecision/cpp_int.hpp>
 
@@ -110,7 +110,9 @@ insphereDet(const T* a, const T* b, const T* c, const T* d)
  * when every difference is exact in one double (the tail is zero). */
 template <int K, int Dim>
 bool
-differences(const double* const (&pts)[K], const double* pivot, double (&head)[K][Dim],
+differences(const double* const (&pts)[K],
+            const double* pivot,
+            double (&head)[K][Dim],
             double (&tail)[K][Dim])
 {
   bool exact = true;
@@ -138,7 +140,7 @@ smallLattice(const double (&h)[K][Dim], double bound)
   if (m == 0.0)
     return true;
   int e;
-  std::frexp(m, &e); // m < 2^e
+  std::frexp(m, &e);                          // m < 2^e
   const double inv_q = std::ldexp(bound, -e); // 1/q = bound / 2^e, a power of two
   for (int k = 0; k < K; ++k)
     for (int j = 0; j < Dim; ++j) {
@@ -169,7 +171,8 @@ toExpansion1(const double (&head)[K][Dim], Expansion<1> (&out)[K][Dim])
 
 template <int K, int Dim>
 void
-toExpansion2(const double (&head)[K][Dim], const double (&tail)[K][Dim],
+toExpansion2(const double (&head)[K][Dim],
+             const double (&tail)[K][Dim],
              Expansion<2> (&out)[K][Dim])
 {
   for (int k = 0; k < K; ++k)
@@ -266,8 +269,7 @@ orient2dExactRaw(const double* a, const double* b, const double* c, ExactMethod 
 }
 
 int
-orient3dExactRaw(const double* a, const double* b, const double* c, const double* d,
-                 ExactMethod m)
+orient3dExactRaw(const double* a, const double* b, const double* c, const double* d, ExactMethod m)
 {
   const double* const pts[3] = {a, b, c};
   if (m == ExactMethod::Expansion && allModeratePoints<3, 3>(pts, d)) {
@@ -299,8 +301,7 @@ incircleSign(const T (&x)[3][2])
 }
 
 int
-incircleExactRaw(const double* a, const double* b, const double* c, const double* d,
-                 ExactMethod m)
+incircleExactRaw(const double* a, const double* b, const double* c, const double* d, ExactMethod m)
 {
   const double* const pts[3] = {a, b, c};
   if (m == ExactMethod::Expansion && allModeratePoints<3, 2>(pts, d)) {
@@ -322,8 +323,12 @@ incircleExactRaw(const double* a, const double* b, const double* c, const double
 }
 
 int
-insphereExactRaw(const double* a, const double* b, const double* c, const double* d,
-                 const double* e, ExactMethod m)
+insphereExactRaw(const double* a,
+                 const double* b,
+                 const double* c,
+                 const double* d,
+                 const double* e,
+                 ExactMethod m)
 {
   const double* const pts[4] = {a, b, c, d};
   if (m == ExactMethod::Expansion && allModeratePoints<4, 3>(pts, e)) {
@@ -379,8 +384,8 @@ coplanarIncircleSign(const T (&x)[3][3], int axis)
  * coplanarIncircle): co-planarity makes it the in-circle test of the plane,
  * up to the orientation of the projection. */
 int
-coplanarIncircleDetSign(const double* a, const double* b, const double* c, const double* d,
-                        int axis, ExactMethod m)
+coplanarIncircleDetSign(
+    const double* a, const double* b, const double* c, const double* d, int axis, ExactMethod m)
 {
   const double* const pts[3] = {a, b, c};
   if (m == ExactMethod::Expansion && allModeratePoints<3, 3>(pts, d)) {
@@ -432,8 +437,8 @@ orient3dExactShewchuk(const double* a, const double* b, const double* c, const d
 }
 
 int
-insphereExactShewchuk(const double* a, const double* b, const double* c, const double* d,
-                      const double* e)
+insphereExactShewchuk(
+    const double* a, const double* b, const double* c, const double* d, const double* e)
 {
   const double* const pts[4] = {a, b, c, d};
   double h[4][3], t[4][3];
@@ -531,15 +536,19 @@ incircleExact(const double* a, const double* b, const double* c, const double* d
 }
 
 int
-insphereExact(const double* a, const double* b, const double* c, const double* d,
-              const double* e, ExactMethod m)
+insphereExact(const double* a,
+              const double* b,
+              const double* c,
+              const double* d,
+              const double* e,
+              ExactMethod m)
 {
   return -insphereExactRaw(a, b, c, d, e, m);
 }
 
 int
-coplanarIncircleExact(const double* a, const double* b, const double* c, const double* d,
-                      ExactMethod m)
+coplanarIncircleExact(
+    const double* a, const double* b, const double* c, const double* d, ExactMethod m)
 {
   int axis, sign;
   projectionAxis(a, b, c, axis, sign);
@@ -643,15 +652,15 @@ coplanarIncirclePerturbedBy(const double* const (&p)[4], Greater greater)
   projectionAxis(p[0], p[1], p[2], axis, sign);
   if (axis < 0)
     return 0;
-  const int s = sign * coplanarIncircleDetSign(p[0], p[1], p[2], p[3], axis,
-                                               ExactMethod::Expansion);
+  const int s =
+      sign * coplanarIncircleDetSign(p[0], p[1], p[2], p[3], axis, ExactMethod::Expansion);
   if (s != 0)
     return s;
   // The 3D perturbation restricted to the common plane: the 2D rule in the
   // projection, made orientation-independent like coplanarIncircle.
   const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-  const double q[4][2] = {{p[0][u], p[0][v]}, {p[1][u], p[1][v]}, {p[2][u], p[2][v]},
-                          {p[3][u], p[3][v]}};
+  const double q[4][2] = {
+      {p[0][u], p[0][v]}, {p[1][u], p[1][v]}, {p[2][u], p[2][v]}, {p[3][u], p[3][v]}};
   const double* const qp[4] = {q[0], q[1], q[2], q[3]};
   return sign * incircleTieBreak(qp, greater);
 }
@@ -659,9 +668,16 @@ coplanarIncirclePerturbedBy(const double* const (&p)[4], Greater greater)
 } // namespace
 
 int
-inspherePerturbed(const double* a, const double* b, const double* c, const double* d,
-                  const double* e, std::uint32_t ia, std::uint32_t ib, std::uint32_t ic,
-                  std::uint32_t id, std::uint32_t ie)
+inspherePerturbed(const double* a,
+                  const double* b,
+                  const double* c,
+                  const double* d,
+                  const double* e,
+                  std::uint32_t ia,
+                  std::uint32_t ib,
+                  std::uint32_t ic,
+                  std::uint32_t id,
+                  std::uint32_t ie)
 {
   const int s = insphere(a, b, c, d, e);
   if (s != 0)
@@ -672,8 +688,8 @@ inspherePerturbed(const double* a, const double* b, const double* c, const doubl
 }
 
 int
-inspherePerturbedLex(const double* a, const double* b, const double* c, const double* d,
-                     const double* e)
+inspherePerturbedLex(
+    const double* a, const double* b, const double* c, const double* d, const double* e)
 {
   const int s = insphere(a, b, c, d, e);
   if (s != 0)
@@ -682,16 +698,22 @@ inspherePerturbedLex(const double* a, const double* b, const double* c, const do
 }
 
 int
-detail::insphereTieBreakLex(const double* a, const double* b, const double* c, const double* d,
-                            const double* e)
+detail::insphereTieBreakLex(
+    const double* a, const double* b, const double* c, const double* d, const double* e)
 {
   const double* const p[5] = {a, b, c, d, e};
   return insphereTieBreak(p, [&](int x, int y) { return lexGreater<3>(p[x], p[y]); });
 }
 
 int
-incirclePerturbed(const double* a, const double* b, const double* c, const double* d,
-                  std::uint32_t ia, std::uint32_t ib, std::uint32_t ic, std::uint32_t id)
+incirclePerturbed(const double* a,
+                  const double* b,
+                  const double* c,
+                  const double* d,
+                  std::uint32_t ia,
+                  std::uint32_t ib,
+                  std::uint32_t ic,
+                  std::uint32_t id)
 {
   const int s = incircle(a, b, c, d);
   if (s != 0)
@@ -712,8 +734,13 @@ incirclePerturbedLex(const double* a, const double* b, const double* c, const do
 }
 
 int
-coplanarIncirclePerturbed(const double* a, const double* b, const double* c, const double* d,
-                          std::uint32_t ia, std::uint32_t ib, std::uint32_t ic,
+coplanarIncirclePerturbed(const double* a,
+                          const double* b,
+                          const double* c,
+                          const double* d,
+                          std::uint32_t ia,
+                          std::uint32_t ib,
+                          std::uint32_t ic,
                           std::uint32_t id)
 {
   const double* const p[4] = {a, b, c, d};
@@ -722,8 +749,7 @@ coplanarIncirclePerturbed(const double* a, const double* b, const double* c, con
 }
 
 int
-coplanarIncirclePerturbedLex(const double* a, const double* b, const double* c,
-                             const double* d)
+coplanarIncirclePerturbedLex(const double* a, const double* b, const double* c, const double* d)
 {
   const double* const p[4] = {a, b, c, d};
   return coplanarIncirclePerturbedBy(p, [&](int x, int y) { return lexGreater<3>(p[x], p[y]); });

@@ -46,8 +46,8 @@ allModerate(const double* x, std::size_t n)
 int
 orient3dExactShewchuk(const double* a, const double* b, const double* c, const double* d);
 int
-insphereExactShewchuk(const double* a, const double* b, const double* c, const double* d,
-                      const double* e);
+insphereExactShewchuk(
+    const double* a, const double* b, const double* c, const double* d, const double* e);
 
 /** orient3d() for moderate coordinates: inline filter, exact stage on failure. */
 inline int
@@ -59,8 +59,8 @@ orient3dModerate(const double* a, const double* b, const double* c, const double
 
 /** insphere() for moderate coordinates: inline filter, exact stage on failure. */
 inline int
-insphereModerate(const double* a, const double* b, const double* c, const double* d,
-                 const double* e)
+insphereModerate(
+    const double* a, const double* b, const double* c, const double* d, const double* e)
 {
   const int s = filters::insphereFilter(a, b, c, d, e);
   return -(s != filters::kUndecided ? s : insphereExactShewchuk(a, b, c, d, e));
@@ -69,8 +69,8 @@ insphereModerate(const double* a, const double* b, const double* c, const double
 /** The perturbed insphere sign of five points whose exact insphere is 0
  * (the second half of inspherePerturbedLex). */
 int
-insphereTieBreakLex(const double* a, const double* b, const double* c, const double* d,
-                    const double* e);
+insphereTieBreakLex(
+    const double* a, const double* b, const double* c, const double* d, const double* e);
 
 } // namespace detail
 } // namespace predicates

@@ -29,9 +29,12 @@ TEST(HilbertKey, VisitsA16CubedGridInUnitSteps)
   for (int x = 0; x < k; ++x)
     for (int y = 0; y < k; ++y)
       for (int z = 0; z < k; ++z)
-        cells.emplace_back(hilbertKey3(std::uint32_t(x) << shift, std::uint32_t(y) << shift,
+        cells.emplace_back(hilbertKey3(std::uint32_t(x) << shift,
+                                       std::uint32_t(y) << shift,
                                        std::uint32_t(z) << shift),
-                           x, y, z);
+                           x,
+                           y,
+                           z);
   std::sort(cells.begin(), cells.end());
   for (std::size_t i = 1; i < cells.size(); ++i) {
     ASSERT_NE(std::get<0>(cells[i - 1]), std::get<0>(cells[i])) << "keys must be distinct";

@@ -29,10 +29,14 @@ struct DelaunayStatus
     NotBuilt       ///< build() has not been called
   };
   Code code = Code::NotBuilt;
-  std::string message;          ///< human-readable explanation, empty when Ok
-  std::size_t points = 0;       ///< input points
-  std::size_t duplicates = 0;   ///< exact duplicates merged into an earlier point
-  bool ok() const { return code == Code::Ok; }
+  std::string message;        ///< human-readable explanation, empty when Ok
+  std::size_t points = 0;     ///< input points
+  std::size_t duplicates = 0; ///< exact duplicates merged into an earlier point
+  bool
+  ok() const
+  {
+    return code == Code::Ok;
+  }
 };
 
 /**
@@ -53,8 +57,8 @@ struct DelaunayStatus
 class Delaunay3D
 {
 public:
-  static constexpr std::uint32_t kInfinite = 0x7fffffffu; ///< the vertex at infinity
-  static constexpr std::uint32_t kNone = 0xffffffffu;     ///< "no cell / no vertex"
+  static constexpr std::uint32_t kInfinite = 0x7fffffffu;           ///< the vertex at infinity
+  static constexpr std::uint32_t kNone = 0xffffffffu;               ///< "no cell / no vertex"
   static constexpr std::size_t kMaxPoints = (std::size_t(1) << 27); ///< index-space limit
 
   Delaunay3D() = default;

@@ -17,7 +17,7 @@ main()
     std::fprintf(stderr, "downstream: failed: %s %s\n", dt.status().message.c_str(), why.c_str());
     return 1;
   }
-  std::printf("downstream: %zu tetrahedra, %zu hull faces\n", dt.numFiniteCells(),
-              dt.numHullFaces());
+  std::printf(
+      "downstream: %zu tetrahedra, %zu hull faces\n", dt.numFiniteCells(), dt.numHullFaces());
   return dt.numHullFaces() == 12 ? 0 : 1;
 }

@@ -123,7 +123,8 @@ public:
       n = size_;
     if (n == capacity_)
       return;
-    T* p = static_cast<T*>(reallocate(data_, capacity_ * sizeof(T), n * sizeof(T), size_ * sizeof(T)));
+    T* p =
+        static_cast<T*>(reallocate(data_, capacity_ * sizeof(T), n * sizeof(T), size_ * sizeof(T)));
     if (n > 0 && !p)
       throw std::bad_alloc();
     data_ = p;
