@@ -15,6 +15,7 @@ endfunction()
 
 pcl_gamma_add_gtest(test_spatial_sort test_spatial_sort.cpp)
 pcl_gamma_add_gtest(test_predicates test_predicates.cpp)
+pcl_gamma_add_gtest(test_predicate_stages test_predicate_stages.cpp)
 pcl_gamma_add_gtest(test_delaunay3d test_delaunay3d.cpp)
 pcl_gamma_add_gtest(test_delaunay3d_validate test_delaunay3d_validate.cpp)
 
