@@ -152,10 +152,10 @@ private:
     std::uint32_t stamp;
   };
   std::vector<EdgeSlot> edges_;
-  static constexpr std::size_t kLocal = 64;
+  static constexpr std::size_t kLocal = 32;
   std::vector<std::uint32_t> local_;   // point (or N for kInf) -> local index
   std::uint32_t local_vertex_[kLocal]; // local index -> point
-  std::vector<std::uint64_t> pairs_ = std::vector<std::uint64_t>(kLocal * kLocal, 0);
+  std::vector<std::uint32_t> pairs_ = std::vector<std::uint32_t>(kLocal * kLocal, 0); // face + 1
   std::uint32_t stamp_ = 0;
   std::unordered_map<std::uint32_t, std::uint32_t> relabeled_; // vertex -> earlier duplicate
   std::vector<std::uint32_t> order_;                           // insertion rank -> input index
@@ -242,6 +242,8 @@ DelaunayBuilder::locate(std::uint32_t p, std::uint32_t start)
     const std::uint32_t* v = cell(c);
     if (v[0] == kInf || v[1] == kInf || v[2] == kInf || v[3] == kInf)
       return c; // entered through its hull face: p is beyond it
+    for (int i = 0; i < 4; ++i)
+      __builtin_prefetch(cell(v[4 + i] >> 2)); // the next cell is one of these
     const double* x[4] = {pt(v[0]), pt(v[1]), pt(v[2]), pt(v[3])};
     const std::uint32_t r = randomFace();
     bool moved = false;
@@ -344,7 +346,6 @@ DelaunayBuilder::insert(std::uint32_t p, std::uint32_t located)
   const bool use_matrix = nverts <= kLocal;
   if (++stamp_ == 0) { // stamps wrapped: forget every slot
     std::fill(edges_.begin(), edges_.end(), EdgeSlot{0, 0, 0});
-    std::fill(pairs_.begin(), pairs_.end(), std::uint64_t(0));
     stamp_ = 1;
   }
   std::uint64_t mask = 0;
@@ -380,12 +381,16 @@ DelaunayBuilder::insert(std::uint32_t p, std::uint32_t located)
         std::uint32_t lb = local_[e[1] == kInf ? local_.size() - 1 : e[1]];
         if (la > lb)
           std::swap(la, lb);
-        std::uint64_t& slot = pairs_[la * kLocal + lb];
-        if ((slot >> 32) != stamp_) {
-          slot = (std::uint64_t(stamp_) << 32) | cell_face;
+        // Each boundary edge comes exactly twice (the boundary is a closed
+        // surface): the first stores its face, the second links and empties
+        // the slot, so the matrix is clean again after every insertion.
+        std::uint32_t& slot = pairs_[la * kLocal + lb];
+        if (slot == 0) {
+          slot = cell_face + 1;
         }
         else {
-          const std::uint32_t other = static_cast<std::uint32_t>(slot);
+          const std::uint32_t other = slot - 1;
+          slot = 0;
           link(nc, k, other >> 2, int(other & 3u));
         }
         continue;
@@ -539,10 +544,18 @@ DelaunayBuilder::run()
     ++inserted;
   }
   compact();
-  for (std::size_t i = 0; i < cells_.size(); i += 8)
+  // Back to input indices. The look-ups into order_ are scattered: fetch
+  // those of a cell a few cells ahead.
+  constexpr std::size_t kAhead = 8 * 16;
+  for (std::size_t i = 0; i < cells_.size(); i += 8) {
+    if (i + kAhead < cells_.size())
+      for (int j = 0; j < 4; ++j)
+        if (cells_[i + kAhead + j] != kInf)
+          __builtin_prefetch(&order_[cells_[i + kAhead + j]]);
     for (int j = 0; j < 4; ++j)
       if (cells_[i + j] != kInf)
         cells_[i + j] = order_[cells_[i + j]];
+  }
   // Point every duplicate at the final representative of its group.
   for (auto& d : t_.duplicates_)
     while (relabeled_.count(d.second))

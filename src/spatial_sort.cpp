@@ -13,6 +13,24 @@ namespace pcl_gamma
 namespace detail
 {
 
+namespace
+{
+
+/** The 21 low bits of v moved to every third bit (bit b to bit 3b). */
+std::uint64_t
+spreadBits3(std::uint32_t v)
+{
+  std::uint64_t x = v & 0x1fffffu;
+  x = (x | x << 32) & 0x1f00000000ffffull;
+  x = (x | x << 16) & 0x1f0000ff0000ffull;
+  x = (x | x << 8) & 0x100f00f00f00f00full;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ull;
+  x = (x | x << 2) & 0x1249249249249249ull;
+  return x;
+}
+
+} // namespace
+
 std::uint64_t
 hilbertKey3(std::uint32_t x, std::uint32_t y, std::uint32_t z)
 {
@@ -42,12 +60,8 @@ hilbertKey3(std::uint32_t x, std::uint32_t y, std::uint32_t z)
       t ^= q - 1;
   for (std::uint32_t& v : X)
     v ^= t;
-  // Interleave: bit b of X[0], X[1], X[2] from the top.
-  std::uint64_t key = 0;
-  for (int b = kBits - 1; b >= 0; --b)
-    for (int i = 0; i < 3; ++i)
-      key = (key << 1) | ((X[i] >> b) & 1u);
-  return key;
+  // Interleave: bit b of X[0], X[1], X[2] become bits 3b+2, 3b+1, 3b.
+  return (spreadBits3(X[0]) << 2) | (spreadBits3(X[1]) << 1) | spreadBits3(X[2]);
 }
 
 namespace
@@ -60,6 +74,27 @@ splitMix64(std::uint64_t& state)
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
   return z ^ (z >> 31);
+}
+
+/** Stable LSD radix sort of (key, index) pairs by the top 32 bits of the
+ * 63-bit key, 8 bits per pass. Cells of the curve below 2^-10 of the
+ * bounding box are not told apart, which costs nothing for point location
+ * and halves the work of a full sort. */
+void
+radixSortByTopBits(std::pair<std::uint64_t, std::uint32_t>* a,
+                   std::pair<std::uint64_t, std::uint32_t>* tmp, std::size_t n)
+{
+  for (int shift = 31; shift < 63; shift += 8) {
+    std::size_t count[257] = {0};
+    for (std::size_t i = 0; i < n; ++i)
+      ++count[((a[i].first >> shift) & 0xffu) + 1];
+    for (int b = 0; b < 256; ++b)
+      count[b + 1] += count[b];
+    for (std::size_t i = 0; i < n; ++i)
+      tmp[count[(a[i].first >> shift) & 0xffu]++] = a[i];
+    std::swap(a, tmp);
+  }
+  // Four passes: the result is back in the original array.
 }
 
 } // namespace
@@ -100,9 +135,10 @@ brioHilbertOrder(const double* xyz, std::size_t n, std::uint64_t seed)
   for (std::size_t i = n - 1; i > 0; --i)
     std::swap(keyed[i], keyed[splitMix64(state) % (i + 1)]);
   std::size_t end = n;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> scratch(n);
   while (end > 0) {
     const std::size_t begin = end > 1000 ? end / 8 : 0;
-    std::sort(keyed.begin() + begin, keyed.begin() + end);
+    radixSortByTopBits(&keyed[begin], &scratch[begin], end - begin);
     end = begin;
   }
   for (std::size_t i = 0; i < n; ++i)

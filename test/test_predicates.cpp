@@ -933,6 +933,69 @@ cocircular3dConfig(Rng& g, int offset_bits)
   return cf;
 }
 
+/**
+ * Applies an exact similarity to an integer configuration: every point is multiplied by an
+ * integer matrix equal to N times a rotation (from a Gaussian integer a + bi in 2D, N = a^2 +
+ * b^2; from a quaternion (a, b, c, d) in 3D, N = a^2 + b^2 + c^2 + d^2; components up to
+ * 2^bits), then a common integer offset of up to offset_bits bits is added. Co-circularity,
+ * co-sphericity and coplanarity survive, but the coordinates become large integers in
+ * general position, so that cheap exact shortcuts (small-lattice arithmetic, double-word
+ * filters) cannot decide by accident. Returns false (cf unchanged) if not exact.
+ */
+bool
+applySimilarity(Rng& g, Config& cf, int bits, int offset_bits)
+{
+  if (bits > 14 + (cf.dim == 2 ? 6 : 0))
+    return false;
+  const std::int64_t lim = std::int64_t{1} << bits;
+  std::int64_t a = 0, b = 0, c = 0, d = 0;
+  while (a == 0 && b == 0 && c == 0 && d == 0) {
+    a = randI64(g, lim);
+    b = randI64(g, lim);
+    if (cf.dim == 3) {
+      c = randI64(g, lim);
+      d = randI64(g, lim);
+    }
+  }
+  std::int64_t m[3][3] = {{a, -b, 0}, {b, a, 0}, {0, 0, 0}};
+  if (cf.dim == 3) {
+    const std::int64_t q[3][3] = {
+        {a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c)},
+        {2 * (b * c + a * d), a * a - b * b + c * c - d * d, 2 * (c * d - a * b)},
+        {2 * (b * d - a * c), 2 * (c * d + a * b), a * a - b * b - c * c + d * d}};
+    std::copy(&q[0][0], &q[0][0] + 9, &m[0][0]);
+  }
+  std::int64_t off[3] = {0, 0, 0};
+  for (std::size_t k = 0; k < cf.dim; ++k)
+    off[k] = randI64(g, std::int64_t{1} << offset_bits);
+  Config out = cf;
+  for (std::size_t i = 0; i < cf.size(); ++i)
+    for (std::size_t r = 0; r < cf.dim; ++r) {
+      std::int64_t sum = off[r];
+      for (std::size_t k = 0; k < cf.dim; ++k) {
+        const double x = cf.p(i)[k];
+        if (std::floor(x) != x || std::fabs(x) > 0x1p20)
+          return false;
+        sum += m[r][k] * static_cast<std::int64_t>(x);
+      }
+      if (sum > (std::int64_t{1} << 53) || -sum > (std::int64_t{1} << 53))
+        return false;
+      out.p(i)[r] = static_cast<double>(sum);
+    }
+  cf = out;
+  return true;
+}
+
+/** A co-circular (dim 2) or co-spherical (dim 3) lattice under a random big similarity. */
+Config
+rotatedCosphericalConfig(Rng& g, std::size_t dim)
+{
+  Config cf = cosphericalConfig(g, dim, 0);
+  const int bits = randInt(g, 1, dim == 2 ? 20 : 14);
+  applySimilarity(g, cf, bits, randInt(g, 0, 40 - bits));
+  return cf;
+}
+
 /** Random exactly coplanar 3D configuration of 4 points, in one of several planes. */
 Config
 randomCoplanarConfig(Rng& g, bool random_exponents, int erange = 40)
@@ -1124,7 +1187,12 @@ TEST(Reference, DeterminantMethodsAndCircumcentreAgree)
       ASSERT_EQ(geoInSphere(cs), 0);
     }
     ASSERT_EQ(refInSphere(cs), 0);
-    const Config cc = cocircular3dConfig(g, 20);
+    const Config rs = rotatedCosphericalConfig(g, 3);
+    ASSERT_EQ(refInSphere(rs), 0) << describe(rs, nullptr);
+    const Config rc = rotatedCosphericalConfig(g, 2);
+    ASSERT_EQ(refInSphere(rc), 0) << describe(rc, nullptr);
+    Config cc = cocircular3dConfig(g, 0);
+    ASSERT_TRUE(applySimilarity(g, cc, 10, 20));
     ASSERT_TRUE(refCoplanar(cc));
     ASSERT_EQ(geoCoplanarIncircle(cc), 0);
     ASSERT_EQ(refCoplanarIncircle(cc), 0);
@@ -1272,7 +1340,8 @@ TEST(Incircle, MatchesRationalOnNearDegenerate)
       }
     }
     else {
-      cf = cosphericalConfig(g, 2, randInt(g, 0, 40));
+      cf =
+          it % 3 == 1 ? rotatedCosphericalConfig(g, 2) : cosphericalConfig(g, 2, randInt(g, 0, 40));
       scaleExactly(cf, randInt(g, -60, 60));
       nudgeRandom(g, cf);
     }
@@ -1300,7 +1369,8 @@ TEST(Insphere, MatchesRationalOnNearDegenerate)
       }
     }
     else {
-      cf = cosphericalConfig(g, 3, randInt(g, 0, 40));
+      cf =
+          it % 3 == 1 ? rotatedCosphericalConfig(g, 3) : cosphericalConfig(g, 3, randInt(g, 0, 40));
       scaleExactly(cf, randInt(g, -60, 60));
       nudgeRandom(g, cf);
     }
@@ -1366,27 +1436,31 @@ checkDegenerateInSphere(Checker& ck, const Config& cf, const Ids& ids)
   ck.expectTrue("perturbed result nonzero", got != 0, cf, &ids);
 }
 
-// Distinct lattice points on the circle of radius 1105 (108 points), translated.
+// Distinct lattice points on the circle of radius 1105 (108 points), translated, and (every
+// other case) mapped by a big exact similarity (a Gaussian-integer rotation and scaling).
 TEST(Incircle, ZeroAndPerturbedRuleOnCocircularLattice)
 {
   Rng g(303);
   Checker ck("Incircle.ZeroAndPerturbedRuleOnCocircularLattice");
   for (int it = 0; it < 1500; ++it) {
-    Config cf = cosphericalConfig(g, 2, randInt(g, 0, 40));
+    Config cf =
+        it % 2 ? rotatedCosphericalConfig(g, 2) : cosphericalConfig(g, 2, randInt(g, 0, 40));
     scaleExactly(cf, randInt(g, -60, 60));
     checkDegenerateInSphere(ck, cf, randomIds(g, 4));
   }
 }
 
-// Lattice points on the sphere of radius 21 (270 points) and the 8 corners of a unit cube.
-// Quintuples that are entirely coplanar are excluded here (see the next test).
+// Lattice points on the spheres of radius 3 and 21 and the 8 corners of a unit cube, and
+// (every other case) the same mapped by a big exact similarity (a quaternion rotation and
+// scaling). Quintuples that are entirely coplanar are excluded here (see the next test).
 TEST(Insphere, ZeroAndPerturbedRuleOnCosphericalLattice)
 {
   Rng g(304);
   Checker ck("Insphere.ZeroAndPerturbedRuleOnCosphericalLattice");
   int done = 0;
   while (done < 1500) {
-    Config cf = cosphericalConfig(g, 3, randInt(g, 0, 40));
+    Config cf =
+        done % 2 ? rotatedCosphericalConfig(g, 3) : cosphericalConfig(g, 3, randInt(g, 0, 40));
     scaleExactly(cf, randInt(g, -60, 60));
     const Ids ids = randomIds(g, 5);
     if (refInSpherePerturbed(cf, ids) == 0)
@@ -1415,12 +1489,18 @@ TEST(Insphere, PerturbedRuleOnFiveCoplanarCocircularPoints)
   }
 }
 
+// Co-circular lattice points in tilted integer frames, the plane z = x and z = 0, translated,
+// and (every other case) mapped by a big exact 3D similarity; axes permuted.
 TEST(CoplanarIncircle, ZeroAndPerturbedRuleOnCocircularLattice)
 {
   Rng g(306);
   Checker ck("CoplanarIncircle.ZeroAndPerturbedRuleOnCocircularLattice");
   for (int it = 0; it < 1500; ++it) {
-    Config cf = cocircular3dConfig(g, randInt(g, 0, 40));
+    Config cf = cocircular3dConfig(g, it % 2 ? 0 : randInt(g, 0, 40));
+    if (it % 2) {
+      const int bits = randInt(g, 1, 12);
+      applySimilarity(g, cf, bits, randInt(g, 0, 36 - bits));
+    }
     scaleExactly(cf, randInt(g, -60, 60));
     permuteAxes(cf, randInt(g, 0, 5));
     const Ids ids = randomIds(g, 4);
