@@ -37,6 +37,9 @@ add_library(pcl_gamma SHARED
   src/spatial_sort.cpp
   src/delaunay3d.cpp
   src/delaunay3d_queries.cpp
+  src/gamma_indicator.cpp
+  src/hull_check.cpp
+  src/constriction.cpp
   src/xyz_io.cpp
 )
 add_library(pcl_gamma::pcl_gamma ALIAS pcl_gamma)

@@ -82,7 +82,8 @@ splitMix64(std::uint64_t& state)
  * and halves the work of a full sort. */
 void
 radixSortByTopBits(std::pair<std::uint64_t, std::uint32_t>* a,
-                   std::pair<std::uint64_t, std::uint32_t>* tmp, std::size_t n)
+                   std::pair<std::uint64_t, std::uint32_t>* tmp,
+                   std::size_t n)
 {
   for (int shift = 31; shift < 63; shift += 8) {
     std::size_t count[257] = {0};

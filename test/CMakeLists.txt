@@ -18,6 +18,7 @@ pcl_gamma_add_gtest(test_predicates test_predicates.cpp)
 pcl_gamma_add_gtest(test_predicate_stages test_predicate_stages.cpp)
 pcl_gamma_add_gtest(test_delaunay3d test_delaunay3d.cpp)
 pcl_gamma_add_gtest(test_delaunay3d_validate test_delaunay3d_validate.cpp)
+pcl_gamma_add_gtest(test_constriction test_constriction.cpp hamilton_validator.cpp)
 
 # package.xml must parse with catkin_pkg (python3-catkin-pkg is a Debian
 # package for the system python, hence /usr/bin/python3).

@@ -1,0 +1,92 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <pcl_gamma/delaunay3d.h>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace pcl_gamma
+{
+
+/** \brief Options of constrict() (DESIGN §1.4). */
+struct ConstrictionOptions
+{
+  /** \brief After every vertex is on the hull, go on removing cells with two
+   * hull faces whose key is below this threshold (DESIGN §1.4, the paper's
+   * fig. 5: it flattens slivers on the surface). -infinity (the default)
+   * turns the continuation off. */
+  double continuation_threshold = -std::numeric_limits<double>::infinity();
+
+  /** \brief Called now and then with the stage ("constriction") and the
+   * fraction of vertices on the hull; returning false cancels cleanly. */
+  std::function<bool(const char* stage, double fraction)> progress;
+
+  /** \brief Check after every removal that the hull is still a closed
+   * 2-manifold sphere (slow: for tests on small inputs). */
+  bool check_every_step = false;
+};
+
+/** \brief What constrict() computed (DESIGN §1.4, §1.6). */
+struct ConstrictionResult
+{
+  enum class Status
+  {
+    Complete,  ///< every vertex is on the hull: the triangles are a Hamilton polyhedron
+    Locked,    ///< no removable cell left while vertices remain inside (see inside)
+    Cancelled, ///< the progress callback returned false
+    Invalid    ///< the tetrahedrization was not built
+  };
+  Status status = Status::Invalid;
+  std::string message;
+
+  /** \brief The hull triangles as input point indices, each ordered so that
+   * its normal (right-hand rule) points out of the solid. */
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  /** \brief Vertices left inside the solid (empty when complete). */
+  std::vector<std::uint32_t> inside;
+  std::size_t vertices = 0;             ///< vertices of the tetrahedrization
+  std::size_t vertices_on_hull = 0;     ///< of these, on the hull at the end
+  std::size_t removed_one_face = 0;     ///< cells removed with one hull face
+  std::size_t removed_two_face = 0;     ///< cells removed with two hull faces
+  std::size_t removed_continuation = 0; ///< of the two-face ones, after completion
+
+  /** \brief The remaining cells, which tetrahedrize the solid (§1.6). */
+  std::vector<std::array<std::uint32_t, 4>> interior_cells;
+  /** \brief Enclosed volume (sum of the remaining cells' volumes). */
+  double volume = 0.0;
+
+  bool
+  complete() const
+  {
+    return status == Status::Complete;
+  }
+};
+
+/**
+ * \brief The gamma-indicator of a hull face abc with respect to the opposite
+ * vertex d of its cell (DESIGN §1.2): sign(h) (1 - r / R), r the circumradius
+ * of abc, R that of abcd, h the signed distance of abcd's circumcentre from
+ * plane(abc), positive towards d. In [-1, 1]; never NaN.
+ */
+double
+gammaIndicator(const double* a, const double* b, const double* c, const double* d);
+
+/**
+ * \brief Constrict the hull of \a dt (Veltkamp 1995, Algorithm 1 on the
+ * Delaunay graph, c = 0): repeatedly remove the removable hull cell with the
+ * smallest key until every vertex is on the hull or none is removable.
+ * Deterministic: ties of the key are broken by the cells' vertex indices.
+ */
+ConstrictionResult
+constrict(const Delaunay3D& dt, const ConstrictionOptions& options = ConstrictionOptions());
+
+} // namespace pcl_gamma

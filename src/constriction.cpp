@@ -1,0 +1,331 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+// The constriction on the Delaunay tetrahedrization (DESIGN §1.3, §1.4, §1.6):
+// hull bookkeeping, removability, and the greedy loop over a heap of
+// removable hull cells with lazy invalidation.
+
+#include "hull_check.h"
+
+#include <pcl_gamma/constriction.h>
+#include <pcl_gamma/predicates.h>
+
+#include <algorithm>
+#include <queue>
+
+namespace pcl_gamma
+{
+namespace
+{
+
+constexpr std::uint32_t kInf = Delaunay3D::kInfinite;
+
+// For a positively oriented cell, the face opposite vertex k, ordered so that
+// its normal points towards vertex k (into the cell).
+constexpr int kFaceTowards[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
+
+/** A removable hull cell waiting in the heap. The smallest key comes first;
+ * equal keys are ordered by the cell's sorted vertex ids (DESIGN §1.2), so
+ * the result does not depend on how cells happen to be numbered. */
+struct HeapEntry
+{
+  double key;
+  std::uint32_t vertices[4];
+  std::uint32_t cell;
+  std::uint32_t stamp;
+
+  bool
+  operator>(const HeapEntry& o) const
+  {
+    if (key != o.key)
+      return key > o.key;
+    return std::lexicographical_compare(o.vertices, o.vertices + 4, vertices, vertices + 4);
+  }
+};
+
+class Constrictor
+{
+public:
+  Constrictor(const Delaunay3D& dt, const ConstrictionOptions& options)
+  : dt_(dt)
+  , options_(options)
+  , removed_(dt.numCells(), 0)
+  , stamp_(dt.numCells(), 0)
+  , on_hull_(dt.numPoints(), 0)
+  {}
+
+  ConstrictionResult
+  run();
+
+private:
+  /** Bit i set when the face opposite vertex i of \a c is on the hull. */
+  unsigned
+  hullFaces(std::uint32_t c) const
+  {
+    unsigned mask = 0;
+    for (int i = 0; i < 4; ++i)
+      if (removed_[dt_.neighbor(c, i)])
+        mask |= 1u << i;
+    return mask;
+  }
+
+  /** Is edge (vertex(c,i), vertex(c,j)) on the hull, i.e. does a removed cell
+   * contain it? */
+  bool
+  edgeOnHull(std::uint32_t c, int i, int j) const
+  {
+    for (const std::uint32_t n : dt_.cellsAroundEdge(c, i, j))
+      if (removed_[n])
+        return true;
+    return false;
+  }
+
+  /** The key of face i of c (gamma-indicator w.r.t. the opposite vertex). */
+  double
+  faceKey(std::uint32_t c, int i) const
+  {
+    const int* f = kFaceTowards[i];
+    return gammaIndicator(dt_.point(dt_.vertex(c, f[0])),
+                          dt_.point(dt_.vertex(c, f[1])),
+                          dt_.point(dt_.vertex(c, f[2])),
+                          dt_.point(dt_.vertex(c, i)));
+  }
+
+  /** DESIGN §1.3: may the present cell c be removed, and with which key? */
+  bool
+  isRemovable(std::uint32_t c, unsigned mask, double* key) const;
+
+  void
+  push(std::uint32_t c);
+  void
+  remove(std::uint32_t c, unsigned mask);
+  bool
+  hullIsSphere(std::string* why) const;
+  void
+  fillResult(ConstrictionResult& result) const;
+
+  const Delaunay3D& dt_;
+  const ConstrictionOptions& options_;
+  std::vector<char> removed_;        // per cell; infinite cells count as removed
+  std::vector<std::uint32_t> stamp_; // per cell: bumped when its hull faces change
+  std::vector<char> on_hull_;        // per point
+  std::size_t hull_vertices_ = 0;
+  std::priority_queue<HeapEntry, std::vector<HeapEntry>, std::greater<HeapEntry>> heap_;
+  std::size_t one_face_ = 0, two_face_ = 0, continuation_ = 0;
+};
+
+bool
+Constrictor::isRemovable(std::uint32_t c, unsigned mask, double* key) const
+{
+  int faces[4], k = 0;
+  for (int i = 0; i < 4; ++i)
+    if (mask & (1u << i))
+      faces[k++] = i;
+  if (k == 1) {
+    // One hull face abc: only if the opposite vertex d is not on the hull yet.
+    if (on_hull_[dt_.vertex(c, faces[0])])
+      return false;
+    *key = faceKey(c, faces[0]);
+    return true;
+  }
+  if (k == 2) {
+    // Hull faces abc and abd: only if the opposite edge cd is not on the hull.
+    if (edgeOnHull(c, faces[0], faces[1]))
+      return false;
+    *key = faceKey(c, faces[0]) + faceKey(c, faces[1]);
+    return true;
+  }
+  return false; // three or four hull faces: never
+}
+
+void
+Constrictor::push(std::uint32_t c)
+{
+  if (removed_[c])
+    return;
+  double key;
+  if (!isRemovable(c, hullFaces(c), &key))
+    return;
+  HeapEntry e;
+  e.key = key;
+  for (int i = 0; i < 4; ++i)
+    e.vertices[i] = dt_.vertex(c, i);
+  std::sort(e.vertices, e.vertices + 4);
+  e.cell = c;
+  e.stamp = stamp_[c];
+  heap_.push(e);
+}
+
+void
+Constrictor::remove(std::uint32_t c, unsigned mask)
+{
+  removed_[c] = 1;
+  for (int i = 0; i < 4; ++i) {
+    const std::uint32_t v = dt_.vertex(c, i);
+    if (!on_hull_[v]) {
+      on_hull_[v] = 1;
+      ++hull_vertices_;
+    }
+  }
+  // The neighbours' hull faces changed: their old heap entries are stale.
+  for (int i = 0; i < 4; ++i) {
+    const std::uint32_t n = dt_.neighbor(c, i);
+    if (!removed_[n]) {
+      ++stamp_[n];
+      push(n);
+    }
+  }
+  // A two-face removal takes the shared edge ab off the hull, which can make
+  // cells around ab removable (their opposite edge was ab): offer them again.
+  if (__builtin_popcount(mask) == 2) {
+    int rest[2], m = 0;
+    for (int i = 0; i < 4; ++i)
+      if (!(mask & (1u << i)))
+        rest[m++] = i;
+    for (const std::uint32_t n : dt_.cellsAroundEdge(c, rest[0], rest[1]))
+      if (!removed_[n]) {
+        ++stamp_[n];
+        push(n);
+      }
+  }
+}
+
+bool
+Constrictor::hullIsSphere(std::string* why) const
+{
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  for (std::uint32_t c = 0; c < dt_.numCells(); ++c) {
+    if (removed_[c])
+      continue;
+    for (int i = 0; i < 4; ++i)
+      if (removed_[dt_.neighbor(c, i)]) {
+        const int* f = kFaceTowards[i];
+        triangles.push_back({dt_.vertex(c, f[0]), dt_.vertex(c, f[2]), dt_.vertex(c, f[1])});
+      }
+  }
+  return detail::isClosedSphere(triangles, why);
+}
+
+ConstrictionResult
+Constrictor::run()
+{
+  ConstrictionResult result;
+  if (!dt_.status().ok()) {
+    result.status = ConstrictionResult::Status::Invalid;
+    result.message = "the tetrahedrization was not built: " + dt_.status().message;
+    return result;
+  }
+  // The convex hull: infinite cells are outside from the start.
+  for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
+    if (dt_.isInfinite(c)) {
+      removed_[c] = 1;
+      std::uint32_t t[3];
+      dt_.hullTriangle(c, t);
+      for (const std::uint32_t v : t)
+        if (!on_hull_[v]) {
+          on_hull_[v] = 1;
+          ++hull_vertices_;
+        }
+    }
+  for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
+    if (dt_.isInfinite(c))
+      push(dt_.neighbor(c, dt_.infiniteIndex(c)));
+
+  const std::size_t nv = dt_.numVertices();
+  std::size_t steps = 0;
+  bool completed = hull_vertices_ == nv;
+  while (!heap_.empty()) {
+    const HeapEntry e = heap_.top();
+    if (completed && !(e.key < options_.continuation_threshold))
+      break; // continuation: the heap is ordered, nothing below the threshold is left
+    heap_.pop();
+    if (removed_[e.cell] || e.stamp != stamp_[e.cell])
+      continue; // stale: the cell changed since this entry was pushed
+    const unsigned mask = hullFaces(e.cell);
+    double key;
+    if (!isRemovable(e.cell, mask, &key))
+      continue; // its opposite vertex or edge reached the hull meanwhile
+    if (completed && __builtin_popcount(mask) != 2)
+      continue;
+    remove(e.cell, mask);
+    if (completed)
+      ++continuation_;
+    (__builtin_popcount(mask) == 1 ? one_face_ : two_face_) += 1;
+    completed = hull_vertices_ == nv;
+    if (options_.check_every_step) {
+      std::string why;
+      if (!hullIsSphere(&why)) {
+        result.status = ConstrictionResult::Status::Invalid;
+        result.message = "internal error: the hull stopped being a sphere: " + why;
+        return result;
+      }
+    }
+    if (options_.progress && (++steps & 4095u) == 0 &&
+        !options_.progress("constriction", double(hull_vertices_) / double(nv))) {
+      result.status = ConstrictionResult::Status::Cancelled;
+      result.message = "cancelled by the progress callback";
+      return result;
+    }
+  }
+  fillResult(result);
+  if (options_.progress)
+    options_.progress("constriction", double(hull_vertices_) / double(nv));
+  return result;
+}
+
+void
+Constrictor::fillResult(ConstrictionResult& result) const
+{
+  result.vertices = dt_.numVertices();
+  result.vertices_on_hull = hull_vertices_;
+  result.removed_one_face = one_face_;
+  result.removed_two_face = two_face_;
+  result.removed_continuation = continuation_;
+  double six_volume = 0.0;
+  for (std::uint32_t c = 0; c < dt_.numCells(); ++c) {
+    if (removed_[c])
+      continue;
+    std::array<std::uint32_t, 4> cell;
+    for (int i = 0; i < 4; ++i)
+      cell[i] = dt_.vertex(c, i);
+    result.interior_cells.push_back(cell);
+    const double* a = dt_.point(cell[0]);
+    double e[3][3];
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 3; ++j)
+        e[k][j] = dt_.point(cell[k + 1])[j] - a[j];
+    six_volume += e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+                  e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+                  e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+    for (int i = 0; i < 4; ++i)
+      if (removed_[dt_.neighbor(c, i)]) {
+        // Outward: the reverse of the face's orientation towards vertex i.
+        const int* f = kFaceTowards[i];
+        result.triangles.push_back({cell[f[0]], cell[f[2]], cell[f[1]]});
+      }
+  }
+  result.volume = six_volume / 6.0;
+  for (std::uint32_t v = 0; v < dt_.numPoints(); ++v)
+    if (!on_hull_[v] && dt_.representative(v) == v)
+      result.inside.push_back(v);
+  if (hull_vertices_ == result.vertices) {
+    result.status = ConstrictionResult::Status::Complete;
+  }
+  else {
+    result.status = ConstrictionResult::Status::Locked;
+    result.message = "locked: " + std::to_string(result.inside.size()) + " of " +
+                     std::to_string(result.vertices) +
+                     " vertices are still inside and no hull cell is removable";
+  }
+}
+
+} // namespace
+
+ConstrictionResult
+constrict(const Delaunay3D& dt, const ConstrictionOptions& options)
+{
+  return Constrictor(dt, options).run();
+}
+
+} // namespace pcl_gamma

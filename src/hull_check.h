@@ -1,0 +1,25 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace pcl_gamma
+{
+namespace detail
+{
+
+/** Is the oriented triangle set a closed 2-manifold sphere: every edge in
+ * exactly two triangles with opposite orientations, every vertex link one
+ * cycle, connected, Euler characteristic 2? Topology only, for the
+ * constriction's step-by-step self-check (DESIGN §1.3). */
+bool
+isClosedSphere(const std::vector<std::array<std::uint32_t, 3>>& triangles, std::string* why);
+
+} // namespace detail
+} // namespace pcl_gamma
