@@ -23,6 +23,6 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Release")
     "its timings are not representative")
 endif()
 
-add_executable(pcl_gamma_bench main.cpp)
+add_executable(pcl_gamma_bench main.cpp reconstruct.cpp distance.cpp)
 target_link_libraries(pcl_gamma_bench PRIVATE pcl_gamma pcl_gamma_bench_cgal_peer)
 target_compile_options(pcl_gamma_bench PRIVATE ${PCL_GAMMA_WARNINGS})

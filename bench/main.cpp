@@ -7,6 +7,8 @@
 // a generator of test clouds. See bench/README.md and usage() below.
 
 #include "cgal_peer.h"
+#include "commands.h"
+#include "measure.h"
 
 #include <pcl_gamma/delaunay3d.h>
 #include <pcl_gamma/xyz_io.h>
@@ -41,6 +43,11 @@
 namespace
 {
 
+using pcl_gamma_bench::forkedRssGrowth;
+using pcl_gamma_bench::jsonNumber;
+using pcl_gamma_bench::median;
+using pcl_gamma_bench::rssAnon;
+
 const char* const kUsage =
     "usage:\n"
     "  pcl_gamma_bench delaunay FILE.xyz [--repeat N] [--vs-cgal] [--warm-heap]\n"
@@ -64,7 +71,14 @@ const char* const kUsage =
     "      cosphere  uniform directions x/|x|: co-spherical up to rounding\n"
     "      grid      integer grid k^3, k = round(cbrt(N)), in shuffled order\n"
     "      bumpy     r = 1 + 0.2 sin(5 theta) sin(5 phi) along uniform directions\n"
-    "      clustered a few dense Gaussian clusters in [0,1]^3\n";
+    "      clustered a few dense Gaussian clusters in [0,1]^3\n"
+    "      twospheres two unit spheres joined by a thin neck (non-convex)\n"
+    "  pcl_gamma_bench reconstruct FILE.xyz [--repeat N] [--out MESH.ply]\n"
+    "      Delaunay + constriction; one JSON line: points, triangles, complete,\n"
+    "      missed, seconds per stage (medians), rss_bytes_per_point.\n"
+    "  pcl_gamma_bench distance TRUTH.off|.obj POINTS.xyz [--continue T] [--samples K]\n"
+    "      Reconstruct POINTS (continuation threshold T, default off) and print the\n"
+    "      sampled Hausdorff and mean distances to the mesh TRUTH as one JSON line.\n";
 
 int
 fail(const std::string& message)
@@ -216,6 +230,28 @@ genClustered(Rng& rng, std::size_t n, std::vector<double>& xyz)
   }
 }
 
+/** \brief Two unit spheres (centres at x = +-1.2) joined by a neck of radius
+ * 0.3 + 0.5 x^2 for |x| < 0.4; points of the spheres inside |x| < 0.4 are
+ * left out. A non-convex closed surface with a thin part. */
+void
+genTwoSpheres(Rng& rng, std::size_t n, std::vector<double>& xyz)
+{
+  const double kTwoPi = 6.283185307179586;
+  const std::size_t neck = n / 10;
+  while (xyz.size() / 3 < n - neck) {
+    const double z = 2.0 * rng.uniform() - 1.0, phi = kTwoPi * rng.uniform();
+    const double s = std::sqrt(1.0 - z * z);
+    const double x = (rng.uniform() < 0.5 ? -1.2 : 1.2) + s * std::cos(phi);
+    if (std::fabs(x) >= 0.4)
+      xyz.insert(xyz.end(), {x, s * std::sin(phi), z});
+  }
+  while (xyz.size() / 3 < n) {
+    const double x = -0.4 + 0.8 * rng.uniform(), phi = kTwoPi * rng.uniform();
+    const double r = 0.3 + 0.5 * x * x;
+    xyz.insert(xyz.end(), {x, r * std::cos(phi), r * std::sin(phi)});
+  }
+}
+
 bool
 parseCount(const char* s, std::size_t& n)
 {
@@ -259,6 +295,8 @@ runGen(int argc, char** argv)
   }
   else if (kind == "bumpy")
     genBumpy(rng, n, xyz);
+  else if (kind == "twospheres")
+    genTwoSpheres(rng, n, xyz);
   else if (kind == "clustered")
     genClustered(rng, n, xyz);
   else
@@ -279,64 +317,6 @@ runGen(int argc, char** argv)
 // ---------------------------------------------------------------------------
 // Measurement.
 
-/** \brief The process's anonymous resident memory (RssAnon of
- * /proc/self/status) in bytes, or -1 where it cannot be read. */
-long long
-rssAnon()
-{
-  std::FILE* f = std::fopen("/proc/self/status", "r");
-  if (!f)
-    return -1;
-  char line[256];
-  long long kb = -1;
-  while (std::fgets(line, sizeof line, f))
-    if (std::sscanf(line, "RssAnon: %lld kB", &kb) == 1)
-      break;
-  std::fclose(f);
-  return kb < 0 ? -1 : kb * 1024;
-}
-
-/**
- * \brief Growth of resident anonymous memory across one build, measured in a
- * child process forked for it (so every tool starts from the same state and
- * no memory freed by an earlier run is reused), with the structure alive.
- * This counts what the build really touches, whichever way it allocates
- * (malloc'd blocks, CGAL's containers, pcl_gamma's own mappings). Returns -1
- * where fork or /proc is not available.
- */
-template <class Build>
-long long
-forkedRssGrowth(Build build)
-{
-#if defined(__linux__)
-  int fd[2];
-  if (pipe(fd) != 0)
-    return -1;
-  const pid_t pid = fork();
-  if (pid < 0)
-    return -1;
-  if (pid == 0) {
-    close(fd[0]);
-    const long long before = rssAnon();
-    const long long after = build(); // returns rssAnon() with the structure alive
-    const long long growth = before < 0 || after < 0 ? -1 : after - before;
-    const ssize_t written = write(fd[1], &growth, sizeof growth);
-    _exit(written == sizeof growth ? 0 : 1);
-  }
-  close(fd[1]);
-  long long growth = -1;
-  if (read(fd[0], &growth, sizeof growth) != sizeof growth)
-    growth = -1;
-  close(fd[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return growth;
-#else
-  (void)build;
-  return -1;
-#endif
-}
-
 /**
  * \brief For --warm-heap: make glibc keep freed memory for reuse instead of
  * returning it to the system, so that only the first run pays the page faults
@@ -352,27 +332,6 @@ keepHeapWarm()
 #else
   return false;
 #endif
-}
-
-double
-median(std::vector<double> v)
-{
-  if (v.empty())
-    return std::nan("");
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
-
-/** \brief JSON number, or null for NaN/infinity. */
-std::string
-jsonNumber(double x)
-{
-  if (!std::isfinite(x))
-    return "null";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
 }
 
 /** \brief Measurements of one tool over the repeated runs. */
@@ -570,6 +529,10 @@ main(int argc, char** argv)
       return runDelaunay(argc, argv);
     if (command == "gen")
       return runGen(argc, argv);
+    if (command == "reconstruct")
+      return pcl_gamma_bench::runReconstruct(argc, argv);
+    if (command == "distance")
+      return pcl_gamma_bench::runDistance(argc, argv);
     if (command == "--help" || command == "-h" || command == "help") {
       std::fputs(kUsage, stdout);
       return 0;

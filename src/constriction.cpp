@@ -12,7 +12,6 @@
 #include <pcl_gamma/predicates.h>
 
 #include <algorithm>
-#include <queue>
 
 namespace pcl_gamma
 {
@@ -25,23 +24,97 @@ constexpr std::uint32_t kInf = Delaunay3D::kInfinite;
 // its normal points towards vertex k (into the cell).
 constexpr int kFaceTowards[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
 
-/** A removable hull cell waiting in the heap. The smallest key comes first;
- * equal keys are ordered by the cell's sorted vertex ids (DESIGN §1.2), so
- * the result does not depend on how cells happen to be numbered. */
+/** A removable hull cell waiting in the heap (16 bytes: four fit in a cache
+ * line, which is what a 4-ary heap reads per level). */
 struct HeapEntry
 {
   double key;
-  std::uint32_t vertices[4];
   std::uint32_t cell;
   std::uint32_t stamp;
+};
+
+/**
+ * A 4-ary min-heap of HeapEntry. The smallest key comes first; equal keys
+ * are ordered by the cells' sorted vertex ids (DESIGN §1.2), so the result
+ * does not depend on how cells happen to be numbered. Millions of entries do
+ * not fit in cache: four children per node halve the levels of a binary heap
+ * and read one cache line per level.
+ */
+class CellHeap
+{
+public:
+  explicit CellHeap(const Delaunay3D& dt) : dt_(dt) {}
 
   bool
-  operator>(const HeapEntry& o) const
+  empty() const
   {
-    if (key != o.key)
-      return key > o.key;
-    return std::lexicographical_compare(o.vertices, o.vertices + 4, vertices, vertices + 4);
+    return a_.empty();
   }
+  const HeapEntry&
+  top() const
+  {
+    return a_.front();
+  }
+  void
+  push(const HeapEntry& e)
+  {
+    std::size_t i = a_.size();
+    a_.push_back(e);
+    while (i > 0) {
+      const std::size_t parent = (i - 1) / 4;
+      if (!before(e, a_[parent]))
+        break;
+      a_[i] = a_[parent];
+      i = parent;
+    }
+    a_[i] = e;
+  }
+  void
+  pop()
+  {
+    const HeapEntry last = a_.back();
+    a_.pop_back();
+    if (a_.empty())
+      return;
+    std::size_t i = 0;
+    const std::size_t n = a_.size();
+    for (;;) {
+      const std::size_t first = 4 * i + 1;
+      if (first >= n)
+        break;
+      std::size_t best = first;
+      const std::size_t end = std::min(first + 4, n);
+      for (std::size_t c = first + 1; c < end; ++c)
+        if (before(a_[c], a_[best]))
+          best = c;
+      if (!before(a_[best], last))
+        break;
+      a_[i] = a_[best];
+      i = best;
+    }
+    a_[i] = last;
+  }
+
+private:
+  bool
+  before(const HeapEntry& x, const HeapEntry& y) const
+  {
+    if (x.key != y.key)
+      return x.key < y.key;
+    if (x.cell == y.cell)
+      return false;
+    std::uint32_t vx[4], vy[4];
+    for (int i = 0; i < 4; ++i) {
+      vx[i] = dt_.vertex(x.cell, i);
+      vy[i] = dt_.vertex(y.cell, i);
+    }
+    std::sort(vx, vx + 4);
+    std::sort(vy, vy + 4);
+    return std::lexicographical_compare(vx, vx + 4, vy, vy + 4);
+  }
+
+  const Delaunay3D& dt_;
+  std::vector<HeapEntry> a_;
 };
 
 class Constrictor
@@ -51,8 +124,10 @@ public:
   : dt_(dt)
   , options_(options)
   , removed_(dt.numCells(), 0)
+  , hull_faces_(dt.numCells(), 0)
   , stamp_(dt.numCells(), 0)
   , on_hull_(dt.numPoints(), 0)
+  , heap_(dt)
   {}
 
   ConstrictionResult
@@ -63,11 +138,18 @@ private:
   unsigned
   hullFaces(std::uint32_t c) const
   {
-    unsigned mask = 0;
+    return hull_faces_[c];
+  }
+
+  /** Mark c removed; its present neighbours gain a hull face. Kept per cell
+   * so that the greedy loop, which jumps all over the surface, reads one
+   * byte instead of four neighbours' cells. */
+  void
+  markRemoved(std::uint32_t c)
+  {
+    removed_[c] = 1;
     for (int i = 0; i < 4; ++i)
-      if (removed_[dt_.neighbor(c, i)])
-        mask |= 1u << i;
-    return mask;
+      hull_faces_[dt_.neighbor(c, i)] |= std::uint8_t(1u << dt_.mirrorIndex(c, i));
   }
 
   /** Is edge (vertex(c,i), vertex(c,j)) on the hull, i.e. does a removed cell
@@ -75,9 +157,23 @@ private:
   bool
   edgeOnHull(std::uint32_t c, int i, int j) const
   {
-    for (const std::uint32_t n : dt_.cellsAroundEdge(c, i, j))
-      if (removed_[n])
+    // Turn around the edge (as Delaunay3D::cellsAroundEdge, without the
+    // vector): from cell cur, cross the face opposite position k.
+    int k = 0;
+    while (k == i || k == j)
+      ++k;
+    int l = 6 - i - j - k;
+    std::uint32_t cur = c;
+    do {
+      if (removed_[cur])
         return true;
+      const std::uint32_t next = dt_.neighbor(cur, k);
+      const int m = dt_.mirrorIndex(cur, k);
+      k = dt_.indexOf(next, dt_.vertex(cur, l));
+      l = m;
+      cur = next;
+    }
+    while (cur != c);
     return false;
   }
 
@@ -107,11 +203,12 @@ private:
 
   const Delaunay3D& dt_;
   const ConstrictionOptions& options_;
-  std::vector<char> removed_;        // per cell; infinite cells count as removed
-  std::vector<std::uint32_t> stamp_; // per cell: bumped when its hull faces change
-  std::vector<char> on_hull_;        // per point
+  std::vector<char> removed_;            // per cell; infinite cells count as removed
+  std::vector<std::uint8_t> hull_faces_; // per cell: bit i = face opposite vertex i on the hull
+  std::vector<std::uint32_t> stamp_;     // per cell: bumped when its hull faces change
+  std::vector<char> on_hull_;            // per point
   std::size_t hull_vertices_ = 0;
-  std::priority_queue<HeapEntry, std::vector<HeapEntry>, std::greater<HeapEntry>> heap_;
+  CellHeap heap_;
   std::size_t one_face_ = 0, two_face_ = 0, continuation_ = 0;
 };
 
@@ -147,20 +244,13 @@ Constrictor::push(std::uint32_t c)
   double key;
   if (!isRemovable(c, hullFaces(c), &key))
     return;
-  HeapEntry e;
-  e.key = key;
-  for (int i = 0; i < 4; ++i)
-    e.vertices[i] = dt_.vertex(c, i);
-  std::sort(e.vertices, e.vertices + 4);
-  e.cell = c;
-  e.stamp = stamp_[c];
-  heap_.push(e);
+  heap_.push(HeapEntry{key, c, stamp_[c]});
 }
 
 void
 Constrictor::remove(std::uint32_t c, unsigned mask)
 {
-  removed_[c] = 1;
+  markRemoved(c);
   for (int i = 0; i < 4; ++i) {
     const std::uint32_t v = dt_.vertex(c, i);
     if (!on_hull_[v]) {
@@ -219,7 +309,7 @@ Constrictor::run()
   // The convex hull: infinite cells are outside from the start.
   for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
     if (dt_.isInfinite(c)) {
-      removed_[c] = 1;
+      markRemoved(c);
       std::uint32_t t[3];
       dt_.hullTriangle(c, t);
       for (const std::uint32_t v : t)

@@ -33,22 +33,6 @@ Delaunay3D::numFiniteCells() const
   return n;
 }
 
-int
-Delaunay3D::infiniteIndex(std::uint32_t c) const
-{
-  return indexOf(c, kInfinite);
-}
-
-int
-Delaunay3D::indexOf(std::uint32_t c, std::uint32_t v) const
-{
-  const std::uint32_t* w = &cells_[8 * std::size_t(c)];
-  for (int i = 0; i < 4; ++i)
-    if (w[i] == v)
-      return i;
-  return -1;
-}
-
 std::uint32_t
 Delaunay3D::representative(std::uint32_t v) const
 {

@@ -139,10 +139,17 @@ public:
   }
   /** \brief Position (0..3) of kInfinite in cell \a c, or -1 for a finite cell. */
   int
-  infiniteIndex(std::uint32_t c) const;
+  infiniteIndex(std::uint32_t c) const
+  {
+    return indexOf(c, kInfinite);
+  }
   /** \brief Position of vertex \a v in cell \a c, or -1. */
   int
-  indexOf(std::uint32_t c, std::uint32_t v) const;
+  indexOf(std::uint32_t c, std::uint32_t v) const
+  {
+    const std::uint32_t* w = &cells_[8 * std::size_t(c)];
+    return w[0] == v ? 0 : w[1] == v ? 1 : w[2] == v ? 2 : w[3] == v ? 3 : -1;
+  }
 
   /** \brief For an input point: the vertex it was merged into (itself when it
    * is a vertex). */

@@ -2,14 +2,18 @@
  * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
  * SPDX-License-Identifier: BSD-3-Clause
  */
-// pcl_gamma_delaunay [INPUT] [OUTPUT.ply]
+// pcl_gamma_reconstruct [INPUT] [OUTPUT.ply]
 //
-// Builds the exact 3D Delaunay tetrahedrization of a point cloud (.pcd, .ply
-// or .xyz), prints a summary and writes its convex hull as a PLY mesh. With
-// no arguments it uses the bundled sample, test/data/bunny.pcd, and writes
-// bunny_hull.ply in the working directory. (Until the constriction lands this
-// is the project's main job; the hull is what the constriction starts from.)
+// Reconstructs a closed surface through every point of a cloud (.pcd, .ply or
+// .xyz): the exact 3D Delaunay tetrahedrization, then the gamma-indicator
+// constriction. Prints a summary and writes the mesh as PLY. With no
+// arguments it uses the bundled sample, test/data/bunny.pcd, and writes
+// bunny_mesh.ply in the working directory.
+// Exit status: 0 complete, 2 written but incomplete (points left inside: the
+// constriction locked), 1 error. (The full option set comes with the PCL
+// class, issue 4.)
 
+#include <pcl_gamma/constriction.h>
 #include <pcl_gamma/delaunay3d.h>
 #include <pcl_gamma/xyz_io.h>
 
@@ -74,7 +78,9 @@ loadPoints(const std::string& path,
 }
 
 bool
-writeHull(const pcl_gamma::Delaunay3D& dt, const std::string& path)
+writeMesh(const pcl_gamma::Delaunay3D& dt,
+          const pcl_gamma::ConstrictionResult& result,
+          const std::string& path)
 {
   pcl::PointCloud<pcl::PointXYZ> vertices;
   for (std::size_t i = 0; i < dt.numPoints(); ++i) {
@@ -83,11 +89,9 @@ writeHull(const pcl_gamma::Delaunay3D& dt, const std::string& path)
   }
   pcl::PolygonMesh mesh;
   pcl::toPCLPointCloud2(vertices, mesh.cloud);
-  for (const auto& face : dt.hullFaces()) {
-    std::uint32_t t[3];
-    dt.hullTriangle(face.first, t);
+  for (const auto& t : result.triangles) {
     pcl::Vertices polygon;
-    polygon.vertices.assign(t, t + 3);
+    polygon.vertices.assign(t.begin(), t.end());
     mesh.polygons.push_back(polygon);
   }
   return pcl::io::savePLYFile(path, mesh) == 0;
@@ -100,13 +104,14 @@ main(int argc, char** argv)
 {
   if (argc > 1 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help")) {
     std::printf("usage: %s [INPUT.pcd|.ply|.xyz] [OUTPUT.ply]\n"
-                "Exact 3D Delaunay tetrahedrization; writes the convex hull as a mesh.\n"
-                "Without arguments: the bundled sample bunny.pcd -> bunny_hull.ply\n",
+                "A closed mesh through every point (Veltkamp's gamma-indicator constriction\n"
+                "of the exact Delaunay tetrahedrization). Without arguments: the bundled\n"
+                "sample bunny.pcd -> bunny_mesh.ply. Exit 0 complete, 2 incomplete, 1 error.\n",
                 argv[0]);
     return 0;
   }
   const std::string input = argc > 1 ? argv[1] : PCL_GAMMA_SAMPLE_CLOUD;
-  const std::string output = argc > 2 ? argv[2] : "bunny_hull.ply";
+  const std::string output = argc > 2 ? argv[2] : "bunny_mesh.ply";
 
   std::vector<double> xyz;
   std::size_t skipped = 0;
@@ -124,21 +129,38 @@ main(int argc, char** argv)
     std::fprintf(stderr, "error: %s: %s\n", input.c_str(), dt.status().message.c_str());
     return 1;
   }
-  if (!writeHull(dt, output)) {
-    std::fprintf(stderr, "error: cannot write '%s'\n", output.c_str());
+  const auto t1 = std::chrono::steady_clock::now();
+  const pcl_gamma::ConstrictionResult result = pcl_gamma::constrict(dt);
+  const double constriction_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  if (result.status != pcl_gamma::ConstrictionResult::Status::Complete &&
+      result.status != pcl_gamma::ConstrictionResult::Status::Locked) {
+    std::fprintf(stderr, "error: %s\n", result.message.c_str());
     return 1;
   }
-  std::printf("%s: %zu points, %zu non-finite skipped, %zu duplicates merged, "
-              "%zu tetrahedra, %zu hull faces, %.3f s\n",
+  if (!writeMesh(dt, result, output)) {
+    std::fprintf(stderr, "error: cannot write '%s'\n", output.c_str());
+    std::remove(output.c_str());
+    return 1;
+  }
+  std::printf("%s: %zu points (%zu non-finite skipped, %zu duplicates merged), "
+              "%zu tetrahedra in %.3f s; constriction in %.3f s: %zu triangles, %s\n",
               input.c_str(),
               dt.numPoints(),
               skipped,
               dt.status().duplicates,
               dt.numFiniteCells(),
-              dt.numHullFaces(),
-              seconds);
-  std::printf("wrote the convex hull mesh to %s (view it with: pcl_viewer %s)\n",
-              output.c_str(),
-              output.c_str());
+              seconds,
+              constriction_seconds,
+              result.triangles.size(),
+              result.complete() ? "complete (every point is on the mesh)" : result.message.c_str());
+  std::printf("wrote %s (view it with: pcl_viewer %s)\n", output.c_str(), output.c_str());
+  if (!result.complete()) {
+    std::fprintf(stderr,
+                 "warning: %zu points are left inside the mesh (the constriction locked; "
+                 "the gamma(c<0) augmentation that resolves this is not implemented yet)\n",
+                 result.inside.size());
+    return 2;
+  }
   return 0;
 }

@@ -1,0 +1,20 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+namespace pcl_gamma_bench
+{
+
+/** \brief `pcl_gamma_bench reconstruct FILE.xyz [--repeat N] [--out MESH.ply]`. */
+int
+runReconstruct(int argc, char** argv);
+
+/** \brief `pcl_gamma_bench distance TRUTH.off POINTS.xyz [--continue THRESHOLD]
+ * [--samples K]`: reconstruct POINTS and measure the Hausdorff and mean
+ * distances to the ground-truth mesh TRUTH (OFF or OBJ). */
+int
+runDistance(int argc, char** argv);
+
+} // namespace pcl_gamma_bench

@@ -1,0 +1,102 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+// Measurement helpers shared by the benchmark's commands.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#if defined(__linux__)
+#include <sys/wait.h>
+#include <unistd.h>
+#endif
+
+namespace pcl_gamma_bench
+{
+
+/** \brief The process's anonymous resident memory (RssAnon of
+ * /proc/self/status) in bytes, or -1 where it cannot be read. */
+inline long long
+rssAnon()
+{
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (!f)
+    return -1;
+  char line[256];
+  long long kb = -1;
+  while (std::fgets(line, sizeof line, f))
+    if (std::sscanf(line, "RssAnon: %lld kB", &kb) == 1)
+      break;
+  std::fclose(f);
+  return kb < 0 ? -1 : kb * 1024;
+}
+
+/**
+ * \brief Growth of resident anonymous memory across one build, measured in a
+ * child process forked for it (so every tool starts from the same state and
+ * no memory freed by an earlier run is reused), with the structure alive.
+ * This counts what the build really touches, whichever way it allocates
+ * (malloc'd blocks, CGAL's containers, pcl_gamma's own mappings). Returns -1
+ * where fork or /proc is not available.
+ */
+template <class Build>
+inline long long
+forkedRssGrowth(Build build)
+{
+#if defined(__linux__)
+  int fd[2];
+  if (pipe(fd) != 0)
+    return -1;
+  const pid_t pid = fork();
+  if (pid < 0)
+    return -1;
+  if (pid == 0) {
+    close(fd[0]);
+    const long long before = rssAnon();
+    const long long after = build(); // returns rssAnon() with the structure alive
+    const long long growth = before < 0 || after < 0 ? -1 : after - before;
+    const ssize_t written = write(fd[1], &growth, sizeof growth);
+    _exit(written == sizeof growth ? 0 : 1);
+  }
+  close(fd[1]);
+  long long growth = -1;
+  if (read(fd[0], &growth, sizeof growth) != sizeof growth)
+    growth = -1;
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return growth;
+#else
+  (void)build;
+  return -1;
+#endif
+}
+
+inline double
+median(std::vector<double> v)
+{
+  if (v.empty())
+    return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+/** \brief JSON number, or null for NaN/infinity. */
+inline std::string
+jsonNumber(double x)
+{
+  if (!std::isfinite(x))
+    return "null";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+} // namespace pcl_gamma_bench

@@ -1,0 +1,138 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+// pcl_gamma_bench reconstruct FILE.xyz [--repeat N] [--out MESH.ply]
+//
+// Times the two stages of the reconstruction, the Delaunay tetrahedrization
+// and the constriction, and prints one JSON line:
+//   {"tool":"pcl_gamma","points":P,"triangles":T,"complete":B,"missed":M,
+//    "seconds_delaunay":S1,"seconds_constriction":S2,"rss_bytes_per_point":R}
+// Seconds are medians over the runs; rss_bytes_per_point is the growth of
+// resident memory across one whole reconstruction in a forked child.
+
+#include "commands.h"
+#include "measure.h"
+
+#include <pcl_gamma/constriction.h>
+#include <pcl_gamma/delaunay3d.h>
+#include <pcl_gamma/xyz_io.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace pcl_gamma_bench
+{
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+
+double
+secondsSince(Clock::time_point t0)
+{
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+bool
+writePly(const std::string& path,
+         const std::vector<double>& xyz,
+         const pcl_gamma::ConstrictionResult& r)
+{
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f)
+    return false;
+  const std::size_t n = xyz.size() / 3;
+  std::fprintf(f,
+               "ply\nformat ascii 1.0\nelement vertex %zu\nproperty double x\nproperty double "
+               "y\nproperty double z\nelement face %zu\nproperty list uchar int "
+               "vertex_indices\nend_header\n",
+               n,
+               r.triangles.size());
+  for (std::size_t i = 0; i < n; ++i)
+    std::fprintf(f, "%.17g %.17g %.17g\n", xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+  for (const auto& t : r.triangles)
+    std::fprintf(f, "3 %u %u %u\n", t[0], t[1], t[2]);
+  return std::fclose(f) == 0;
+}
+
+} // namespace
+
+int
+runReconstruct(int argc, char** argv)
+{
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: %s reconstruct FILE.xyz [--repeat N] [--out MESH.ply]\n", argv[0]);
+    return 1;
+  }
+  const std::string path = argv[2];
+  long repeat = 1;
+  std::string out;
+  for (int i = 3; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--repeat" && i + 1 < argc)
+      repeat = std::strtol(argv[++i], nullptr, 10);
+    else if (arg == "--out" && i + 1 < argc)
+      out = argv[++i];
+    else {
+      std::fprintf(stderr, "pcl_gamma_bench: reconstruct: unknown option '%s'\n", arg.c_str());
+      return 1;
+    }
+  }
+  if (repeat < 1) {
+    std::fprintf(stderr, "pcl_gamma_bench: reconstruct: --repeat must be at least 1\n");
+    return 1;
+  }
+  std::vector<double> xyz;
+  std::string error;
+  if (!pcl_gamma::readXyz(path, xyz, &error)) {
+    std::fprintf(stderr, "pcl_gamma_bench: reconstruct: %s\n", error.c_str());
+    return 1;
+  }
+  const std::size_t n = xyz.size() / 3;
+
+  const long long rss = forkedRssGrowth([&]() {
+    pcl_gamma::Delaunay3D dt;
+    dt.build(xyz);
+    const pcl_gamma::ConstrictionResult r = pcl_gamma::constrict(dt);
+    return rssAnon();
+  });
+
+  std::vector<double> t_delaunay, t_constriction;
+  pcl_gamma::ConstrictionResult result;
+  for (long k = 0; k < repeat; ++k) {
+    pcl_gamma::Delaunay3D dt;
+    Clock::time_point t0 = Clock::now();
+    if (!dt.build(xyz)) {
+      std::fprintf(stderr,
+                   "pcl_gamma_bench: reconstruct: %s: %s\n",
+                   path.c_str(),
+                   dt.status().message.c_str());
+      return 1;
+    }
+    t_delaunay.push_back(secondsSince(t0));
+    t0 = Clock::now();
+    result = pcl_gamma::constrict(dt);
+    t_constriction.push_back(secondsSince(t0));
+  }
+  std::printf("{\"tool\":\"pcl_gamma\",\"points\":%zu,\"triangles\":%zu,\"complete\":%s,"
+              "\"missed\":%zu,\"seconds_delaunay\":%s,\"seconds_constriction\":%s,"
+              "\"rss_bytes_per_point\":%s}\n",
+              n,
+              result.triangles.size(),
+              result.complete() ? "true" : "false",
+              result.inside.size(),
+              jsonNumber(median(t_delaunay)).c_str(),
+              jsonNumber(median(t_constriction)).c_str(),
+              jsonNumber(rss < 0 ? std::nan("") : double(rss) / double(n)).c_str());
+  if (!out.empty() && !writePly(out, xyz, result)) {
+    std::fprintf(stderr, "pcl_gamma_bench: reconstruct: cannot write '%s'\n", out.c_str());
+    return 1;
+  }
+  return 0;
+}
+
+} // namespace pcl_gamma_bench
