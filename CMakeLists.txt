@@ -19,9 +19,12 @@ endif()
 
 include(GNUInstallDirs)
 
-# The core needs only Boost (header-only Multiprecision, the exact fallback).
+# The core needs only Boost (header-only Multiprecision, the exact fallback);
+# the PCL layer (pcl::GammaConstriction) needs PCL's common and surface
+# modules, the samples also io.
 find_package(Boost 1.71 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io surface)
 
 set(PCL_GAMMA_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(PCL_GAMMA_WERROR)
@@ -40,13 +43,16 @@ add_library(pcl_gamma SHARED
   src/gamma_indicator.cpp
   src/hull_check.cpp
   src/constriction.cpp
+  src/reconstruction.cpp
+  src/gamma_constriction.cpp
   src/xyz_io.cpp
 )
 add_library(pcl_gamma::pcl_gamma ALIAS pcl_gamma)
 target_include_directories(pcl_gamma PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(pcl_gamma PRIVATE Boost::headers)
+target_link_libraries(pcl_gamma PRIVATE Boost::headers PUBLIC ${PCL_LIBRARIES})
+target_include_directories(pcl_gamma SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_compile_options(pcl_gamma PRIVATE ${PCL_GAMMA_WARNINGS})
 # The filters' error bounds assume every operation is rounded on its own: a
 # fused multiply-add would break them (Shewchuk 1997, section 2). The filters
@@ -55,10 +61,6 @@ target_compile_options(pcl_gamma PRIVATE -ffp-contract=off)
 set_target_properties(pcl_gamma PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   CXX_VISIBILITY_PRESET default)
-
-if(PCL_GAMMA_BUILD_SAMPLES OR PCL_GAMMA_BUILD_TESTS)
-  find_package(PCL 1.13 REQUIRED COMPONENTS common io)
-endif()
 
 if(PCL_GAMMA_BUILD_SAMPLES)
   add_subdirectory(samples)

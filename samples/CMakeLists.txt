@@ -1,4 +1,4 @@
-add_executable(pcl_gamma_reconstruct pcl_gamma_reconstruct.cpp)
+add_executable(pcl_gamma_reconstruct pcl_gamma_reconstruct.cpp mesh_files.cpp)
 target_link_libraries(pcl_gamma_reconstruct PRIVATE pcl_gamma ${PCL_LIBRARIES})
 target_include_directories(pcl_gamma_reconstruct SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(pcl_gamma_reconstruct PRIVATE

@@ -2,99 +2,169 @@
  * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
  * SPDX-License-Identifier: BSD-3-Clause
  */
-// pcl_gamma_reconstruct [INPUT] [OUTPUT.ply]
+// pcl_gamma_reconstruct [options] [INPUT OUTPUT]
 //
-// Reconstructs a closed surface through every point of a cloud (.pcd, .ply or
-// .xyz): the exact 3D Delaunay tetrahedrization, then the gamma-indicator
-// constriction. Prints a summary and writes the mesh as PLY. With no
-// arguments it uses the bundled sample, test/data/bunny.pcd, and writes
-// bunny_mesh.ply in the working directory.
-// Exit status: 0 complete, 2 written but incomplete (points left inside: the
-// constriction locked), 1 error. (The full option set comes with the PCL
-// class, issue 4.)
+// A closed mesh through every point of a cloud, with pcl::GammaConstriction.
+// Without arguments it reconstructs the bundled sample (test/data/bunny.pcd)
+// into bunny_mesh.ply in the working directory: the README's main job.
+// Exit status: 0 complete; 2 written but incomplete; 1 error (nothing written).
 
-#include <pcl_gamma/constriction.h>
-#include <pcl_gamma/delaunay3d.h>
-#include <pcl_gamma/xyz_io.h>
+#include "mesh_files.h"
 
+#include <pcl_gamma/gamma_constriction.h>
+
+#include <pcl/console/print.h>
 #include <pcl/conversions.h>
-#include <pcl/io/pcd_io.h>
-#include <pcl/io/ply_io.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
-#include <pcl/PolygonMesh.h>
+
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
 namespace
 {
 
-bool
-endsWith(const std::string& s, const std::string& suffix)
+const char* const kUsage =
+    "usage: pcl_gamma_reconstruct [options] [INPUT OUTPUT]\n"
+    "  A closed, outward-oriented triangle mesh through every point of INPUT\n"
+    "  (Veltkamp's gamma-indicator constriction of the exact Delaunay\n"
+    "  tetrahedrization). Without INPUT and OUTPUT: the bundled sample\n"
+    "  bunny.pcd -> bunny_mesh.ply in the working directory.\n"
+    "  INPUT:  .pcd, .ply, .obj, or .xyz (x y z per line, # comments)\n"
+    "  OUTPUT: .ply, .obj, .vtk or .stl\n"
+    "options:\n"
+    "  -c VALUE              gamma-graph parameter in [-1, 0] (default 0; c < 0 is\n"
+    "                        not implemented yet and falls back to 0)\n"
+    "  --no-auto-augment     do not retry locked regions with smaller c (there is\n"
+    "                        no automatic augmentation yet: accepted, no effect)\n"
+    "  --continue THRESHOLD  after completion, remove two-face cells with key below\n"
+    "                        THRESHOLD (default: off)\n"
+    "  --stats FILE.json     write the statistics as one JSON object\n"
+    "  --progress            stage and percent on stderr (default when a terminal)\n"
+    "  --quiet               no summary, no warnings (errors are still printed)\n"
+    "  --help                this text\n"
+    "exit status: 0 complete, 2 written but incomplete (points left inside), 1 error\n";
+
+struct Options
 {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  std::string input, output, stats;
+  double c = 0.0;
+  double continuation = -HUGE_VAL;
+  bool progress = false;
+  bool quiet = false;
+};
+
+int
+usageError(const std::string& message)
+{
+  std::fprintf(stderr, "pcl_gamma_reconstruct: %s\n(see --help)\n", message.c_str());
+  return 1;
 }
 
-/** Loads finite points as x,y,z triples; returns false with a message. */
 bool
-loadPoints(const std::string& path,
-           std::vector<double>& xyz,
-           std::size_t& skipped,
-           std::string& error)
+parseDouble(const char* s, double& value)
 {
-  skipped = 0;
-  std::vector<double> raw;
-  if (endsWith(path, ".xyz") || endsWith(path, ".txt")) {
-    if (!pcl_gamma::readXyz(path, raw, &error))
-      return false;
-  }
-  else if (endsWith(path, ".pcd") || endsWith(path, ".ply")) {
-    pcl::PointCloud<pcl::PointXYZ> cloud;
-    const int rc = endsWith(path, ".pcd") ? pcl::io::loadPCDFile(path, cloud)
-                                          : pcl::io::loadPLYFile(path, cloud);
-    if (rc < 0) {
-      error = "cannot read point cloud '" + path + "'";
-      return false;
+  char* end = nullptr;
+  value = std::strtod(s, &end);
+  return end != s && *end == '\0';
+}
+
+/** Parses the command line; returns -1 to go on, or an exit status. */
+int
+parse(int argc, char** argv, Options& o)
+{
+  o.progress = isatty(2) != 0;
+  std::vector<std::string> positional;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
+    if (a == "--help" || a == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
     }
-    for (const auto& p : cloud.points)
-      raw.insert(raw.end(), {double(p.x), double(p.y), double(p.z)});
+    else if (a == "-c") {
+      const char* v = value();
+      if (!v || !parseDouble(v, o.c))
+        return usageError("-c needs a number");
+      if (!(o.c >= -1.0 && o.c <= 0.0))
+        return usageError("-c must be in [-1, 0], got " + std::string(v));
+    }
+    else if (a == "--continue") {
+      const char* v = value();
+      if (!v || !parseDouble(v, o.continuation))
+        return usageError("--continue needs a number");
+    }
+    else if (a == "--stats") {
+      const char* v = value();
+      if (!v)
+        return usageError("--stats needs a file name");
+      o.stats = v;
+    }
+    else if (a == "--no-auto-augment") {
+    }
+    else if (a == "--progress")
+      o.progress = true;
+    else if (a == "--quiet")
+      o.quiet = true;
+    else if (!a.empty() && a[0] == '-' && a != "-")
+      return usageError("unknown option '" + a + "'");
+    else
+      positional.push_back(a);
+  }
+  if (positional.empty()) {
+    o.input = PCL_GAMMA_SAMPLE_CLOUD;
+    o.output = "bunny_mesh.ply";
+  }
+  else if (positional.size() == 2) {
+    o.input = positional[0];
+    o.output = positional[1];
   }
   else {
-    error = "unknown input extension of '" + path + "' (expected .pcd, .ply or .xyz)";
-    return false;
+    return usageError("give both INPUT and OUTPUT, or neither");
   }
-  for (std::size_t i = 0; i + 2 < raw.size(); i += 3) {
-    if (std::isfinite(raw[i]) && std::isfinite(raw[i + 1]) && std::isfinite(raw[i + 2]))
-      xyz.insert(xyz.end(), {raw[i], raw[i + 1], raw[i + 2]});
-    else
-      ++skipped;
-  }
-  return true;
+  if (o.quiet)
+    o.progress = false;
+  return -1;
 }
 
-bool
-writeMesh(const pcl_gamma::Delaunay3D& dt,
-          const pcl_gamma::ConstrictionResult& result,
-          const std::string& path)
+std::string
+jsonStats(const pcl::GammaConstriction<pcl::PointXYZ>::Status& s,
+          std::size_t triangles,
+          double load,
+          double total)
 {
-  pcl::PointCloud<pcl::PointXYZ> vertices;
-  for (std::size_t i = 0; i < dt.numPoints(); ++i) {
-    const double* p = dt.point(static_cast<std::uint32_t>(i));
-    vertices.push_back(pcl::PointXYZ(float(p[0]), float(p[1]), float(p[2])));
-  }
-  pcl::PolygonMesh mesh;
-  pcl::toPCLPointCloud2(vertices, mesh.cloud);
-  for (const auto& t : result.triangles) {
-    pcl::Vertices polygon;
-    polygon.vertices.assign(t.begin(), t.end());
-    mesh.polygons.push_back(polygon);
-  }
-  return pcl::io::savePLYFile(path, mesh) == 0;
+  std::string j = "{";
+  auto field = [&](const std::string& name, const std::string& value) {
+    if (j.size() > 1)
+      j += ",";
+    j += "\"" + name + "\":" + value;
+  };
+  auto num = [](double x) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.6g", x);
+    return std::string(b);
+  };
+  field("points", std::to_string(s.points));
+  field("unique_points", std::to_string(s.unique_points));
+  field("skipped_nonfinite", std::to_string(s.skipped_nonfinite));
+  field("duplicates_merged", std::to_string(s.duplicates_merged));
+  field("triangles", std::to_string(triangles));
+  field("complete", s.complete() ? "true" : "false");
+  field("missed", std::to_string(s.inside.size()));
+  std::string list = "[";
+  const std::size_t cap = 1000; // a cloud can leave many points inside
+  for (std::size_t i = 0; i < s.inside.size() && i < cap; ++i)
+    list += (i ? "," : "") + std::to_string(s.inside[i]);
+  field("missed_indices", list + "]");
+  field("c_used", num(s.c_used));
+  field("seconds",
+        "{\"load\":" + num(load) + ",\"delaunay\":" + num(s.seconds_delaunay) +
+            ",\"constriction\":" + num(s.seconds_constriction) + ",\"total\":" + num(total) + "}");
+  return j + "}\n";
 }
 
 } // namespace
@@ -102,64 +172,88 @@ writeMesh(const pcl_gamma::Delaunay3D& dt,
 int
 main(int argc, char** argv)
 {
-  if (argc > 1 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help")) {
-    std::printf("usage: %s [INPUT.pcd|.ply|.xyz] [OUTPUT.ply]\n"
-                "A closed mesh through every point (Veltkamp's gamma-indicator constriction\n"
-                "of the exact Delaunay tetrahedrization). Without arguments: the bundled\n"
-                "sample bunny.pcd -> bunny_mesh.ply. Exit 0 complete, 2 incomplete, 1 error.\n",
-                argv[0]);
-    return 0;
-  }
-  const std::string input = argc > 1 ? argv[1] : PCL_GAMMA_SAMPLE_CLOUD;
-  const std::string output = argc > 2 ? argv[2] : "bunny_mesh.ply";
+  Options o;
+  const int parsed = parse(argc, argv, o);
+  if (parsed >= 0)
+    return parsed;
+  if (o.quiet)
+    pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
 
-  std::vector<double> xyz;
-  std::size_t skipped = 0;
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = Clock::now();
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
   std::string error;
-  if (!loadPoints(input, xyz, skipped, error)) {
-    std::fprintf(stderr, "error: %s\n", error.c_str());
+  if (!pcl_gamma_samples::loadCloud(o.input, *cloud, error)) {
+    std::fprintf(stderr, "pcl_gamma_reconstruct: %s\n", error.c_str());
     return 1;
   }
-  pcl_gamma::Delaunay3D dt;
-  const auto t0 = std::chrono::steady_clock::now();
-  const bool ok = dt.build(xyz);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!ok) {
-    std::fprintf(stderr, "error: %s: %s\n", input.c_str(), dt.status().message.c_str());
-    return 1;
-  }
-  const auto t1 = std::chrono::steady_clock::now();
-  const pcl_gamma::ConstrictionResult result = pcl_gamma::constrict(dt);
-  const double constriction_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-  if (result.status != pcl_gamma::ConstrictionResult::Status::Complete &&
-      result.status != pcl_gamma::ConstrictionResult::Status::Locked) {
-    std::fprintf(stderr, "error: %s\n", result.message.c_str());
-    return 1;
-  }
-  if (!writeMesh(dt, result, output)) {
-    std::fprintf(stderr, "error: cannot write '%s'\n", output.c_str());
-    std::remove(output.c_str());
-    return 1;
-  }
-  std::printf("%s: %zu points (%zu non-finite skipped, %zu duplicates merged), "
-              "%zu tetrahedra in %.3f s; constriction in %.3f s: %zu triangles, %s\n",
-              input.c_str(),
-              dt.numPoints(),
-              skipped,
-              dt.status().duplicates,
-              dt.numFiniteCells(),
-              seconds,
-              constriction_seconds,
-              result.triangles.size(),
-              result.complete() ? "complete (every point is on the mesh)" : result.message.c_str());
-  std::printf("wrote %s (view it with: pcl_viewer %s)\n", output.c_str(), output.c_str());
-  if (!result.complete()) {
+  if (!pcl_gamma_samples::isMeshExtension(o.output)) {
     std::fprintf(stderr,
-                 "warning: %zu points are left inside the mesh (the constriction locked; "
-                 "the gamma(c<0) augmentation that resolves this is not implemented yet)\n",
-                 result.inside.size());
+                 "pcl_gamma_reconstruct: unknown output extension of '%s' (expected .ply, "
+                 ".obj, .vtk or .stl)\n",
+                 o.output.c_str());
+    return 1;
+  }
+  const double load = std::chrono::duration<double>(Clock::now() - t0).count();
+
+  pcl::GammaConstriction<pcl::PointXYZ> gc;
+  gc.setInputCloud(cloud);
+  gc.setGammaC(o.c);
+  gc.setContinuationThreshold(o.continuation);
+  if (o.progress)
+    gc.setProgressCallback([](const std::string& stage, double fraction) {
+      std::fprintf(stderr, "\r%s: %3.0f%%", stage.c_str(), 100.0 * fraction);
+      if (fraction >= 1.0)
+        std::fputc('\n', stderr);
+      return true;
+    });
+  pcl::PolygonMesh mesh;
+  gc.reconstruct(mesh);
+  const auto& status = gc.getStatus();
+  using Code = pcl_gamma::ReconstructionStatus::Code;
+  if (status.code == Code::BadInput || status.code == Code::Cancelled) {
+    std::fprintf(
+        stderr, "pcl_gamma_reconstruct: %s: %s\n", o.input.c_str(), status.message.c_str());
+    return 1;
+  }
+  if (!pcl_gamma_samples::saveMesh(o.output, mesh, error)) {
+    std::remove(o.output.c_str());
+    std::fprintf(stderr, "pcl_gamma_reconstruct: %s\n", error.c_str());
+    return 1;
+  }
+  const double total = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (!o.stats.empty()) {
+    std::FILE* f = std::fopen(o.stats.c_str(), "w");
+    const std::string json = jsonStats(status, mesh.polygons.size(), load, total);
+    if (!f || std::fputs(json.c_str(), f) < 0 || std::fclose(f) != 0) {
+      std::remove(o.output.c_str());
+      std::fprintf(stderr, "pcl_gamma_reconstruct: cannot write '%s'\n", o.stats.c_str());
+      return 1;
+    }
+  }
+  if (!o.quiet) {
+    std::printf("%s: %zu points (%zu non-finite skipped, %zu duplicates merged) -> %zu "
+                "triangles, %s; Delaunay %.3f s, constriction %.3f s\n",
+                o.input.c_str(),
+                status.points,
+                status.skipped_nonfinite,
+                status.duplicates_merged,
+                mesh.polygons.size(),
+                status.complete() ? "complete: every point is on the mesh" : "INCOMPLETE",
+                status.seconds_delaunay,
+                status.seconds_constriction);
+    std::printf("wrote %s (view it with: pcl_viewer %s, from Debian's pcl-tools, or any mesh "
+                "viewer)\n",
+                o.output.c_str(),
+                o.output.c_str());
+  }
+  if (!status.complete()) {
+    if (!o.quiet)
+      std::fprintf(stderr,
+                   "pcl_gamma_reconstruct: warning: %zu points were left inside the mesh "
+                   "(the constriction locked: %s)\n",
+                   status.inside.size(),
+                   status.message.c_str());
     return 2;
   }
   return 0;

@@ -190,8 +190,8 @@ DelaunayBuilder::startTetrahedron(std::vector<std::uint32_t>& order)
   if (i3 == n)
     return failDegenerate(order,
                           DelaunayStatus::Code::AllCoplanar,
-                          "all points lie in one plane: a 3D tetrahedrization needs a volume "
-                          "(use the 2D mode for planar input)");
+                          "all points lie in one plane: a 3D tetrahedrization needs points that "
+                          "span a volume (planar input needs the 2D mode, not available yet)");
   std::uint32_t v[4] = {order[0], order[i1], order[i2], order[i3]};
   if (o < 0)
     std::swap(v[1], v[2]);

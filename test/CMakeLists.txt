@@ -19,6 +19,7 @@ pcl_gamma_add_gtest(test_predicate_stages test_predicate_stages.cpp)
 pcl_gamma_add_gtest(test_delaunay3d test_delaunay3d.cpp)
 pcl_gamma_add_gtest(test_delaunay3d_validate test_delaunay3d_validate.cpp)
 pcl_gamma_add_gtest(test_constriction test_constriction.cpp hamilton_validator.cpp)
+pcl_gamma_add_gtest(test_gamma_constriction test_gamma_constriction.cpp hamilton_validator.cpp)
 
 # package.xml must parse with catkin_pkg (python3-catkin-pkg is a Debian
 # package for the system python, hence /usr/bin/python3).
@@ -29,3 +30,11 @@ endif()
 add_test(NAME package_xml
   COMMAND ${PCL_GAMMA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_package_xml.py
           ${PROJECT_SOURCE_DIR}/package.xml)
+
+# The command-line program, run as a user would.
+if(PCL_GAMMA_BUILD_SAMPLES)
+  pcl_gamma_add_gtest(test_program test_program.cpp)
+  target_compile_definitions(test_program PRIVATE
+    PCL_GAMMA_PROGRAM="$<TARGET_FILE:pcl_gamma_reconstruct>")
+  add_dependencies(test_program pcl_gamma_reconstruct)
+endif()

@@ -1,0 +1,189 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <pcl_gamma/reconstruction.h>
+
+#include <pcl/point_cloud.h>
+#include <pcl/PolygonMesh.h>
+#include <pcl/surface/reconstruction.h>
+#include <pcl/Vertices.h>
+
+#include <array>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace pcl
+{
+
+/**
+ * \brief Surface reconstruction by gamma-neighborhood graph constriction
+ * (R. C. Veltkamp, "Boundaries through Scattered Points of Unknown Density",
+ * 1995).
+ *
+ * Builds a closed, genus-0, outward-oriented triangle mesh that passes
+ * through every (distinct, finite) input point: the exact 3D Delaunay
+ * tetrahedrization of the points is carved from the convex hull inwards, one
+ * hull tetrahedron at a time in order of the gamma-indicator, until every
+ * point is on the surface. No normals and no density parameter are needed.
+ * When the carving locks with points still inside, the mesh is returned as
+ * it is and getStatus() says so and lists them.
+ *
+ * Polygons index into the input cloud. Only the points selected by
+ * setIndices() are used; non-finite points are skipped, exact duplicates are
+ * merged into the first point of their group (both counted in getStatus()).
+ *
+ * \code
+ * pcl::MeshConstruction<pcl::PointXYZ>::Ptr gc(new pcl::GammaConstriction<pcl::PointXYZ>);
+ * gc->setInputCloud(cloud);
+ * pcl::PolygonMesh mesh;
+ * gc->reconstruct(mesh);
+ * \endcode
+ * \ingroup surface
+ */
+template <typename PointInT>
+class GammaConstriction : public MeshConstruction<PointInT>
+{
+public:
+  using Ptr = shared_ptr<GammaConstriction<PointInT>>;
+  using ConstPtr = shared_ptr<const GammaConstriction<PointInT>>;
+
+  using MeshConstruction<PointInT>::input_;
+  using MeshConstruction<PointInT>::indices_;
+  using MeshConstruction<PointInT>::initCompute;
+  using MeshConstruction<PointInT>::deinitCompute;
+
+  using PointCloudIn = pcl::PointCloud<PointInT>;
+
+  /** \brief What the last reconstruction did (DESIGN §4). */
+  struct Status
+  {
+    /** \brief Complete, Locked (mesh made, points left inside), BadInput
+     * (no mesh; see message) or Cancelled. */
+    pcl_gamma::ReconstructionStatus::Code code = pcl_gamma::ReconstructionStatus::Code::BadInput;
+    std::string message;    ///< empty when complete
+    std::size_t points = 0; ///< points selected (input cloud or indices)
+    std::size_t skipped_nonfinite = 0;
+    std::size_t unique_points = 0; ///< vertices of the mesh
+    std::size_t duplicates_merged = 0;
+    std::vector<index_t> inside; ///< input cloud indices left inside
+    double c_used = 0.0;
+    double seconds_delaunay = 0.0;
+    double seconds_constriction = 0.0;
+
+    /** \brief True when every point is on the mesh. */
+    bool
+    complete() const
+    {
+      return code == pcl_gamma::ReconstructionStatus::Code::Complete;
+    }
+  };
+
+  /** \brief A tetrahedron of the solid, as input cloud indices. */
+  using Tetrahedron = std::array<index_t, 4>;
+
+  /** \brief Progress callback: stage name and fraction done in [0, 1];
+   * return false to cancel (the result is then empty). */
+  using ProgressCallback = std::function<bool(const std::string& stage, double fraction)>;
+
+  GammaConstriction()
+  {
+    // The method needs no spatial search structure: do not let the base
+    // class build one.
+    this->check_tree_ = false;
+  }
+
+  /** \brief Set the gamma-graph parameter c, -1 <= c <= 0 (default 0: the
+   * Delaunay graph). c < 0 adds the triangles of the gamma(c) graph (DESIGN
+   * §1.1); that augmentation is not implemented yet, so c = 0 is used and
+   * the status message says so. */
+  void
+  setGammaC(double c)
+  {
+    gamma_c_ = c;
+  }
+  /** \brief Get the gamma-graph parameter c. */
+  double
+  getGammaC() const
+  {
+    return gamma_c_;
+  }
+
+  /** \brief After every point is on the surface, go on removing tetrahedra
+   * with two surface faces whose key (a sum of two gamma-indicators, in
+   * [-2, 2]) is below \a threshold. -infinity (default) turns it off; the
+   * measurements in bench/README.md found no threshold that brings meshes
+   * closer to the true surface. */
+  void
+  setContinuationThreshold(double threshold)
+  {
+    continuation_threshold_ = threshold;
+  }
+  /** \brief Get the continuation threshold. */
+  double
+  getContinuationThreshold() const
+  {
+    return continuation_threshold_;
+  }
+
+  /** \brief Set a progress callback (empty: none). */
+  void
+  setProgressCallback(const ProgressCallback& callback)
+  {
+    progress_ = callback;
+  }
+
+  /** \brief The status of the last reconstruct() call. */
+  const Status&
+  getStatus() const
+  {
+    return status_;
+  }
+
+  /** \brief The tetrahedra that fill the reconstructed solid (last call). */
+  const std::vector<Tetrahedron>&
+  getInteriorTetrahedra() const
+  {
+    return interior_;
+  }
+
+  /** \brief The volume enclosed by the last mesh (in the cloud's units^3). */
+  double
+  getVolume() const
+  {
+    return volume_;
+  }
+
+protected:
+  std::string
+  getClassName() const override
+  {
+    return "GammaConstriction";
+  }
+
+  /** \brief Reconstruct into \a output (its cloud is already set by the base). */
+  void
+  performReconstruction(pcl::PolygonMesh& output) override;
+
+  /** \brief Reconstruct into \a polygons. */
+  void
+  performReconstruction(std::vector<pcl::Vertices>& polygons) override;
+
+private:
+  double gamma_c_ = 0.0;
+  double continuation_threshold_ = -std::numeric_limits<double>::infinity();
+  ProgressCallback progress_;
+  Status status_;
+  std::vector<Tetrahedron> interior_;
+  double volume_ = 0.0;
+};
+
+} // namespace pcl
+
+#ifdef PCL_NO_PRECOMPILE
+#include <pcl_gamma/impl/gamma_constriction.hpp>
+#endif

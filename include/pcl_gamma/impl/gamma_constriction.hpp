@@ -1,0 +1,105 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+// The PCL adapter (DESIGN §3): extract the selected finite points, run the
+// core on plain coordinates, and map every index back to the input cloud.
+
+#include <pcl_gamma/gamma_constriction.h>
+
+#include <pcl/console/print.h>
+
+#include <cmath>
+
+template <typename PointInT>
+void
+pcl::GammaConstriction<PointInT>::performReconstruction(pcl::PolygonMesh& output)
+{
+  performReconstruction(output.polygons);
+}
+
+template <typename PointInT>
+void
+pcl::GammaConstriction<PointInT>::performReconstruction(std::vector<pcl::Vertices>& polygons)
+{
+  polygons.clear();
+  interior_.clear();
+  volume_ = 0.0;
+  status_ = Status();
+  using Code = pcl_gamma::ReconstructionStatus::Code;
+
+  // The selected points that are finite; map[k] is the cloud index of the
+  // k-th one.
+  const pcl::Indices& selected = *indices_;
+  status_.points = selected.size();
+  std::vector<double> xyz;
+  std::vector<index_t> map;
+  xyz.reserve(3 * selected.size());
+  map.reserve(selected.size());
+  for (const index_t i : selected) {
+    if (i < 0 || static_cast<std::size_t>(i) >= input_->size()) {
+      status_.code = Code::BadInput;
+      status_.message = "index " + std::to_string(i) + " is outside the input cloud";
+      PCL_ERROR("[pcl::%s::reconstruct] %s\n", getClassName().c_str(), status_.message.c_str());
+      return;
+    }
+    const PointInT& p = (*input_)[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      ++status_.skipped_nonfinite;
+      continue;
+    }
+    xyz.insert(xyz.end(), {double(p.x), double(p.y), double(p.z)});
+    map.push_back(i);
+  }
+  if (status_.skipped_nonfinite > 0)
+    PCL_WARN("[pcl::%s::reconstruct] skipped %zu points with NaN or infinite coordinates\n",
+             getClassName().c_str(),
+             status_.skipped_nonfinite);
+
+  pcl_gamma::ReconstructionOptions options;
+  options.gamma_c = gamma_c_;
+  options.continuation_threshold = continuation_threshold_;
+  options.progress = progress_;
+  const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(xyz.data(), map.size(), options);
+
+  status_.code = r.status.code;
+  status_.message = r.status.message;
+  status_.unique_points = r.status.unique_points;
+  status_.duplicates_merged = r.status.duplicates_merged;
+  status_.c_used = r.status.c_used;
+  status_.seconds_delaunay = r.status.seconds_delaunay;
+  status_.seconds_constriction = r.status.seconds_constriction;
+  for (const std::uint32_t k : r.status.inside)
+    status_.inside.push_back(map[k]);
+
+  if (status_.code == Code::BadInput || status_.code == Code::Cancelled) {
+    if (status_.code == Code::BadInput)
+      PCL_ERROR("[pcl::%s::reconstruct] %s\n", getClassName().c_str(), status_.message.c_str());
+    else
+      PCL_WARN("[pcl::%s::reconstruct] %s\n", getClassName().c_str(), status_.message.c_str());
+    return;
+  }
+  if (status_.duplicates_merged > 0)
+    PCL_DEBUG("[pcl::%s::reconstruct] merged %zu duplicate points\n",
+              getClassName().c_str(),
+              status_.duplicates_merged);
+  if (status_.code == Code::Locked)
+    PCL_WARN("[pcl::%s::reconstruct] %s\n", getClassName().c_str(), status_.message.c_str());
+
+  polygons.resize(r.triangles.size());
+  for (std::size_t t = 0; t < r.triangles.size(); ++t) {
+    auto& v = polygons[t].vertices;
+    v.resize(3);
+    for (int j = 0; j < 3; ++j)
+      v[j] = static_cast<index_t>(map[r.triangles[t][j]]);
+  }
+  interior_.resize(r.interior_tetrahedra.size());
+  for (std::size_t t = 0; t < r.interior_tetrahedra.size(); ++t)
+    for (int j = 0; j < 4; ++j)
+      interior_[t][j] = map[r.interior_tetrahedra[t][j]];
+  volume_ = r.volume;
+}
+
+#define PCL_INSTANTIATE_GammaConstriction(T) template class PCL_EXPORTS pcl::GammaConstriction<T>;

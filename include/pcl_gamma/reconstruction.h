@@ -1,0 +1,81 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <pcl_gamma/constriction.h>
+#include <pcl_gamma/delaunay3d.h>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace pcl_gamma
+{
+
+/** \brief Parameters of reconstruct() (the PCL class exposes them as setX). */
+struct ReconstructionOptions
+{
+  /** \brief The gamma-graph parameter c in [-1, 0]; 0 is the Delaunay graph.
+   * c < 0 (the augmentation, DESIGN §1.1) is not implemented yet: it is
+   * reported in the status message and c = 0 is used. */
+  double gamma_c = 0.0;
+  /** \brief See ConstrictionOptions::continuation_threshold (off by default). */
+  double continuation_threshold = -std::numeric_limits<double>::infinity();
+  /** \brief Called with the stage ("delaunay", "constriction") and the
+   * fraction done; returning false cancels. */
+  std::function<bool(const std::string& stage, double fraction)> progress;
+};
+
+/** \brief What reconstruct() did (DESIGN §4: every outcome says what happened). */
+struct ReconstructionStatus
+{
+  enum class Code
+  {
+    Complete, ///< every point is on the mesh
+    Locked,   ///< a mesh was made, but some points are left inside
+    BadInput, ///< nothing was made; message says why
+    Cancelled ///< the progress callback stopped it
+  };
+  Code code = Code::BadInput;
+  std::string message;           ///< empty when complete
+  std::size_t points = 0;        ///< points given (after the caller's own filtering)
+  std::size_t unique_points = 0; ///< distinct points (vertices of the mesh)
+  std::size_t duplicates_merged = 0;
+  std::size_t triangles = 0;
+  std::vector<std::uint32_t> inside; ///< indices (into the given points) left inside
+  double c_used = 0.0;
+  double seconds_delaunay = 0.0;
+  double seconds_constriction = 0.0;
+
+  bool
+  complete() const
+  {
+    return code == Code::Complete;
+  }
+};
+
+/** \brief The result of reconstruct(): indices refer to the given points;
+ * duplicates are represented by the first point of their group. */
+struct Reconstruction
+{
+  ReconstructionStatus status;
+  std::vector<std::array<std::uint32_t, 3>> triangles; ///< outward oriented
+  std::vector<std::array<std::uint32_t, 4>> interior_tetrahedra;
+  double volume = 0.0;
+};
+
+/** \brief The whole method on plain coordinates (\a n points, x,y,z triples):
+ * Delaunay tetrahedrization, then constriction. Never throws on bad input:
+ * the status says what is wrong. */
+Reconstruction
+reconstruct(const double* xyz,
+            std::size_t n,
+            const ReconstructionOptions& options = ReconstructionOptions());
+
+} // namespace pcl_gamma

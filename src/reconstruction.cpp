@@ -1,0 +1,78 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+// The pipeline on plain coordinates: the stages, their timing and one status
+// for the caller (the PCL class, the program).
+
+#include <pcl_gamma/reconstruction.h>
+
+#include <chrono>
+
+namespace pcl_gamma
+{
+
+Reconstruction
+reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& options)
+{
+  using Clock = std::chrono::steady_clock;
+  Reconstruction out;
+  ReconstructionStatus& status = out.status;
+  status.points = n;
+  std::string note;
+  if (!(options.gamma_c >= -1.0 && options.gamma_c <= 0.0)) {
+    status.code = ReconstructionStatus::Code::BadInput;
+    status.message = "gamma c must be in [-1, 0], got " + std::to_string(options.gamma_c);
+    return out;
+  }
+  if (options.gamma_c < 0.0)
+    note = " (c = " + std::to_string(options.gamma_c) +
+           " asked for, but the gamma(c<0) augmentation is not implemented yet: c = 0 used)";
+  status.c_used = 0.0;
+
+  if (options.progress && !options.progress("delaunay", 0.0)) {
+    status.code = ReconstructionStatus::Code::Cancelled;
+    status.message = "cancelled by the progress callback";
+    return out;
+  }
+  Delaunay3D dt;
+  Clock::time_point t0 = Clock::now();
+  const bool built = dt.build(xyz, n);
+  status.seconds_delaunay = std::chrono::duration<double>(Clock::now() - t0).count();
+  status.duplicates_merged = dt.status().duplicates;
+  status.unique_points = built ? dt.numVertices() : 0;
+  if (!built) {
+    status.code = ReconstructionStatus::Code::BadInput;
+    status.message = dt.status().message;
+    return out;
+  }
+
+  ConstrictionOptions copt;
+  copt.continuation_threshold = options.continuation_threshold;
+  if (options.progress)
+    copt.progress = [&](const char* stage, double fraction) {
+      return options.progress(stage, fraction);
+    };
+  t0 = Clock::now();
+  ConstrictionResult r = constrict(dt, copt);
+  status.seconds_constriction = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (r.status == ConstrictionResult::Status::Cancelled ||
+      r.status == ConstrictionResult::Status::Invalid) {
+    status.code = r.status == ConstrictionResult::Status::Cancelled
+                      ? ReconstructionStatus::Code::Cancelled
+                      : ReconstructionStatus::Code::BadInput;
+    status.message = r.message;
+    return out;
+  }
+  status.code =
+      r.complete() ? ReconstructionStatus::Code::Complete : ReconstructionStatus::Code::Locked;
+  status.message = r.message + note;
+  status.inside = std::move(r.inside);
+  status.triangles = r.triangles.size();
+  out.triangles = std::move(r.triangles);
+  out.interior_tetrahedra = std::move(r.interior_cells);
+  out.volume = r.volume;
+  return out;
+}
+
+} // namespace pcl_gamma

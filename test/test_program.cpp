@@ -1,0 +1,157 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+// pcl_gamma_reconstruct as a user runs it: the bundled samples, every output
+// format, the stats file, and bad files and options (exit 1, a message, no
+// output left behind).
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace
+{
+
+const std::string kProgram = PCL_GAMMA_PROGRAM;
+const std::string kData = PCL_GAMMA_TEST_DATA_DIR;
+
+std::string
+tmp(const std::string& name)
+{
+  return std::string(::testing::TempDir()) + "pcl_gamma_program_" + name;
+}
+
+/** Runs the program with \a args; returns its exit status, stderr in \a err. */
+int
+run(const std::string& args, std::string* err = nullptr)
+{
+  const std::string errfile = tmp("stderr.txt");
+  const std::string cmd = kProgram + " " + args + " > /dev/null 2> " + errfile;
+  const int rc = std::system(cmd.c_str());
+  if (err) {
+    std::ifstream in(errfile);
+    std::stringstream s;
+    s << in.rdbuf();
+    *err = s.str();
+  }
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+bool
+exists(const std::string& path)
+{
+  return std::ifstream(path).good();
+}
+
+void
+write(const std::string& path, const std::string& text)
+{
+  std::ofstream(path) << text;
+}
+
+// The README's main job: no arguments, the bundled sample, exit 0.
+TEST(Program, NoArgumentsReconstructsTheBundledSample)
+{
+  const std::string dir = tmp("cwd");
+  std::system(("mkdir -p " + dir).c_str());
+  const std::string cmd = "cd " + dir + " && " + kProgram + " > out.txt 2>&1";
+  const int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc));
+  EXPECT_EQ(WEXITSTATUS(rc), 0);
+  EXPECT_TRUE(exists(dir + "/bunny_mesh.ply"));
+  std::ifstream in(dir + "/out.txt");
+  std::stringstream s;
+  s << in.rdbuf();
+  EXPECT_NE(s.str().find("790 triangles"), std::string::npos) << s.str();
+  EXPECT_NE(s.str().find("wrote bunny_mesh.ply"), std::string::npos) << s.str();
+}
+
+// Every output format is written, and the stats file is one JSON object with
+// the documented fields.
+TEST(Program, WritesEachFormatAndStats)
+{
+  for (const char* ext : {".ply", ".obj", ".vtk", ".stl"}) {
+    const std::string out = tmp(std::string("lamppost") + ext);
+    std::remove(out.c_str());
+    EXPECT_EQ(run(kData + "/lamppost.pcd " + out), 0) << ext;
+    EXPECT_TRUE(exists(out)) << ext;
+  }
+  const std::string stats = tmp("stats.json");
+  ASSERT_EQ(run("--stats " + stats + " " + kData + "/bunny.pcd.xyz " + tmp("b.ply")), 0);
+  std::ifstream in(stats);
+  std::stringstream s;
+  s << in.rdbuf();
+  for (const char* field : {"\"points\":397",
+                            "\"unique_points\":397",
+                            "\"skipped_nonfinite\":0",
+                            "\"duplicates_merged\":0",
+                            "\"triangles\":790",
+                            "\"complete\":true",
+                            "\"missed\":0",
+                            "\"missed_indices\":[]",
+                            "\"c_used\":0",
+                            "\"seconds\":{\"load\":",
+                            "\"total\":"})
+    EXPECT_NE(s.str().find(field), std::string::npos) << field << " in " << s.str();
+}
+
+// Bad input files: exit 1, a message naming the problem, no output file.
+TEST(Program, BadFilesFailCleanly)
+{
+  const std::string out = tmp("bad.ply");
+  struct Case
+  {
+    std::string input, expected;
+  };
+  write(tmp("empty.xyz"), "");
+  write(tmp("garbage.xyz"), "this is not\na point cloud\n");
+  write(tmp("garbage.pcd"), "not a pcd file at all\n");
+  write(tmp("nan.pcd"),
+        "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+        "COUNT 1 1 1\nWIDTH 4\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 4\n"
+        "DATA ascii\nnan nan nan\nnan nan nan\nnan nan nan\nnan nan nan\n");
+  write(tmp("cloud.unknown"), "0 0 0\n");
+  const Case cases[] = {
+      {tmp("does_not_exist.pcd"), "cannot open"},
+      {tmp("empty.xyz"), "no points"},
+      {tmp("garbage.xyz"), "expected three numbers"},
+      {tmp("garbage.pcd"), "cannot read"},
+      {tmp("nan.pcd"), "points"},
+      {tmp("cloud.unknown"), "unknown input extension"},
+      {kData + "/planar.xyz", "plane"},
+  };
+  for (const Case& c : cases) {
+    std::remove(out.c_str());
+    std::string err;
+    EXPECT_EQ(run(c.input + " " + out, &err), 1) << c.input;
+    EXPECT_NE(err.find(c.expected), std::string::npos) << c.input << ": " << err;
+    EXPECT_FALSE(exists(out)) << c.input;
+  }
+}
+
+// Bad options and output names: exit 1 with a message.
+TEST(Program, BadOptionsFailCleanly)
+{
+  std::string err;
+  EXPECT_EQ(run("--frobnicate", &err), 1);
+  EXPECT_NE(err.find("unknown option"), std::string::npos) << err;
+  EXPECT_EQ(run("-c 0.5 " + kData + "/bunny.pcd " + tmp("x.ply"), &err), 1);
+  EXPECT_NE(err.find("[-1, 0]"), std::string::npos) << err;
+  EXPECT_EQ(run("-c", &err), 1);
+  EXPECT_EQ(run(kData + "/bunny.pcd", &err), 1);
+  EXPECT_NE(err.find("INPUT and OUTPUT"), std::string::npos) << err;
+  const std::string out = tmp("mesh.unknown");
+  EXPECT_EQ(run(kData + "/bunny.pcd " + out, &err), 1);
+  EXPECT_NE(err.find("unknown output extension"), std::string::npos) << err;
+  EXPECT_FALSE(exists(out));
+  EXPECT_EQ(run("--help", &err), 0);
+}
+
+} // namespace
