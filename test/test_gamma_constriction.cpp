@@ -549,15 +549,17 @@ scaledCloud(const std::vector<double>& xyz, int e)
   return cloud;
 }
 
-// A custom point type with double coordinates (the header-only template
-// through MeshConstruction): a bumpy sphere scaled by 2^500 (about 3e+150) and
-// 2^-500 (about 3e-151) gives exactly the triangles of the unscaled one.
-TEST(GammaConstriction, DoublePointTypeExtremeScales)
+/** Reconstructs the bumpy sphere times 2^e for each e in \a exponents through
+ * MeshConstruction<PointXYZd>, and expects exactly the triangles of the
+ * unscaled cloud (scaling by a power of two is exact, and so are the
+ * predicates; the gamma-indicator is a ratio of lengths). */
+void
+expectScaleInvariant(const std::vector<int>& exponents)
 {
   const std::vector<double> xyz = spherical(200, 11, 0.25);
   using GCd = pcl::GammaConstriction<PointXYZd>;
-  std::vector<std::vector<pcl::Vertices>> results;
-  for (const int e : {0, 500, -500}) {
+  std::vector<pcl::Vertices> reference;
+  for (const int e : exponents) {
     const pcl::PointCloud<PointXYZd>::Ptr cloud = scaledCloud(xyz, e);
     GCd::Ptr gc(new GCd);
     pcl::MeshConstruction<PointXYZd>::Ptr m = gc;
@@ -568,21 +570,41 @@ TEST(GammaConstriction, DoublePointTypeExtremeScales)
     EXPECT_TRUE(gc->getStatus().complete()) << name << ": " << gc->getStatus().message;
     EXPECT_EQ(gc->getStatus().unique_points, 200u) << name;
     EXPECT_EQ(std::size_t(mesh.cloud.width) * mesh.cloud.height, 200u) << name;
-    if (e == 0)
+    if (e == 0) {
       checkComplete(*gc, xyz, firstOfGroup(xyz, allIndices(200)), mesh.polygons, name);
-    else if (e > 0)
-      EXPECT_GT(gc->getVolume(), 0.0) << name; // may overflow to +inf (2^1500)
+      reference = mesh.polygons;
+      ASSERT_EQ(reference.size(), 2 * 200u - 4);
+      continue;
+    }
+    // The true volume times 2^(3e), correctly rounded: may be +inf or 0.
+    const double volume = gc->getVolume();
+    EXPECT_FALSE(std::isnan(volume)) << name;
+    if (e > 0)
+      EXPECT_GT(volume, 0.0) << name;
     else
-      EXPECT_GE(gc->getVolume(), 0.0) << name; // underflows (2^-1500)
-    results.push_back(mesh.polygons);
+      EXPECT_GE(volume, 0.0) << name;
+    ASSERT_FALSE(reference.empty());
+    EXPECT_EQ(mesh.polygons.size(), reference.size()) << name;
+    std::size_t differ = 0;
+    for (std::size_t t = 0; t < std::min(mesh.polygons.size(), reference.size()); ++t)
+      differ += mesh.polygons[t].vertices != reference[t].vertices;
+    EXPECT_EQ(differ, 0u) << name << ": triangles differ from the unscaled run";
   }
-  ASSERT_EQ(results.size(), 3u);
-  ASSERT_EQ(results[0].size(), 2 * 200u - 4);
-  for (std::size_t k = 1; k < 3; ++k) {
-    ASSERT_EQ(results[k].size(), results[0].size()) << "scale " << k;
-    for (std::size_t t = 0; t < results[0].size(); ++t)
-      ASSERT_EQ(results[k][t].vertices, results[0][t].vertices) << "scale " << k << ", " << t;
-  }
+}
+
+// A custom point type with double coordinates (the header-only template
+// through MeshConstruction): scaled by 2^100 and 2^-100, the bumpy sphere
+// gives exactly the triangles of the unscaled one.
+TEST(GammaConstriction, DoublePointTypeScaled)
+{
+  expectScaleInvariant({0, 100, -100, 200, -200});
+}
+
+// The same near 1e+150 (2^500, about 3.3e+150) and 1e-150 (2^-500, about
+// 3.1e-151): DESIGN §4 asks for the same mesh at huge or tiny coordinates.
+TEST(GammaConstriction, DoublePointTypeExtremeScales)
+{
+  expectScaleInvariant({0, 500, -500});
 }
 
 // The same cloud as PointXYZ and as PointXYZRGB / PointNormal (instantiated in
@@ -680,8 +702,9 @@ TEST(GammaConstriction, CancelDuringConstriction)
     return false;
   });
   expectNoMesh(gc, "cancelled in the constriction", Code::Cancelled);
-  ASSERT_EQ(fractions.size(), 1u);
+  ASSERT_EQ(fractions.size(), 2u); // expectNoMesh() reconstructs twice
   EXPECT_LT(fractions[0], 1.0);
+  EXPECT_LT(fractions[1], 1.0);
 }
 
 // --- class interface -------------------------------------------------------

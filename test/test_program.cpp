@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -22,10 +23,12 @@ namespace
 const std::string kProgram = PCL_GAMMA_PROGRAM;
 const std::string kData = PCL_GAMMA_TEST_DATA_DIR;
 
+/** A file name of this test process alone (CTest runs tests in parallel). */
 std::string
 tmp(const std::string& name)
 {
-  return std::string(::testing::TempDir()) + "pcl_gamma_program_" + name;
+  return std::string(::testing::TempDir()) + "pcl_gamma_program_" + std::to_string(getpid()) +
+         "_" + name;
 }
 
 /** Runs the program with \a args; returns its exit status, stderr in \a err. */
