@@ -123,9 +123,7 @@ public:
   Constrictor(const Delaunay3D& dt, const ConstrictionOptions& options)
   : dt_(dt)
   , options_(options)
-  , removed_(dt.numCells(), 0)
-  , hull_faces_(dt.numCells(), 0)
-  , stamp_(dt.numCells(), 0)
+  , state_(dt.numCells())
   , on_hull_(dt.numPoints(), 0)
   , heap_(dt)
   {}
@@ -138,7 +136,7 @@ private:
   unsigned
   hullFaces(std::uint32_t c) const
   {
-    return hull_faces_[c];
+    return state_[c].hull_faces;
   }
 
   /** Mark c removed; its present neighbours gain a hull face. Kept per cell
@@ -147,9 +145,9 @@ private:
   void
   markRemoved(std::uint32_t c)
   {
-    removed_[c] = 1;
+    state_[c].removed = 1;
     for (int i = 0; i < 4; ++i)
-      hull_faces_[dt_.neighbor(c, i)] |= std::uint8_t(1u << dt_.mirrorIndex(c, i));
+      state_[dt_.neighbor(c, i)].hull_faces |= std::uint8_t(1u << dt_.mirrorIndex(c, i));
   }
 
   /** Is edge (vertex(c,i), vertex(c,j)) on the hull, i.e. does a removed cell
@@ -165,7 +163,7 @@ private:
     int l = 6 - i - j - k;
     std::uint32_t cur = c;
     do {
-      if (removed_[cur])
+      if (state_[cur].removed)
         return true;
       const std::uint32_t next = dt_.neighbor(cur, k);
       const int m = dt_.mirrorIndex(cur, k);
@@ -203,9 +201,15 @@ private:
 
   const Delaunay3D& dt_;
   const ConstrictionOptions& options_;
-  std::vector<char> removed_;            // per cell; infinite cells count as removed
-  std::vector<std::uint8_t> hull_faces_; // per cell: bit i = face opposite vertex i on the hull
-  std::vector<std::uint32_t> stamp_;     // per cell: bumped when its hull faces change
+  /** Per cell, together so that one cache line holds all of it: the greedy
+   * loop jumps all over the surface, and each look-up is a likely miss. */
+  struct CellState
+  {
+    std::uint32_t stamp = 0;     ///< bumped when the hull faces change (stale heap entries)
+    std::uint8_t hull_faces = 0; ///< bit i: the face opposite vertex i is on the hull
+    std::uint8_t removed = 0;    ///< outside the solid (infinite cells from the start)
+  };
+  std::vector<CellState> state_;
   std::vector<char> on_hull_;            // per point
   std::size_t hull_vertices_ = 0;
   CellHeap heap_;
@@ -239,12 +243,12 @@ Constrictor::isRemovable(std::uint32_t c, unsigned mask, double* key) const
 void
 Constrictor::push(std::uint32_t c)
 {
-  if (removed_[c])
+  if (state_[c].removed)
     return;
   double key;
   if (!isRemovable(c, hullFaces(c), &key))
     return;
-  heap_.push(HeapEntry{key, c, stamp_[c]});
+  heap_.push(HeapEntry{key, c, state_[c].stamp});
 }
 
 void
@@ -261,8 +265,8 @@ Constrictor::remove(std::uint32_t c, unsigned mask)
   // The neighbours' hull faces changed: their old heap entries are stale.
   for (int i = 0; i < 4; ++i) {
     const std::uint32_t n = dt_.neighbor(c, i);
-    if (!removed_[n]) {
-      ++stamp_[n];
+    if (!state_[n].removed) {
+      ++state_[n].stamp;
       push(n);
     }
   }
@@ -274,8 +278,8 @@ Constrictor::remove(std::uint32_t c, unsigned mask)
       if (!(mask & (1u << i)))
         rest[m++] = i;
     for (const std::uint32_t n : dt_.cellsAroundEdge(c, rest[0], rest[1]))
-      if (!removed_[n]) {
-        ++stamp_[n];
+      if (!state_[n].removed) {
+        ++state_[n].stamp;
         push(n);
       }
   }
@@ -286,10 +290,10 @@ Constrictor::hullIsSphere(std::string* why) const
 {
   std::vector<std::array<std::uint32_t, 3>> triangles;
   for (std::uint32_t c = 0; c < dt_.numCells(); ++c) {
-    if (removed_[c])
+    if (state_[c].removed)
       continue;
     for (int i = 0; i < 4; ++i)
-      if (removed_[dt_.neighbor(c, i)]) {
+      if (state_[dt_.neighbor(c, i)].removed) {
         const int* f = kFaceTowards[i];
         triangles.push_back({dt_.vertex(c, f[0]), dt_.vertex(c, f[2]), dt_.vertex(c, f[1])});
       }
@@ -330,7 +334,7 @@ Constrictor::run()
     if (completed && !(e.key < options_.continuation_threshold))
       break; // continuation: the heap is ordered, nothing below the threshold is left
     heap_.pop();
-    if (removed_[e.cell] || e.stamp != stamp_[e.cell])
+    if (state_[e.cell].removed || e.stamp != state_[e.cell].stamp)
       continue; // stale: the cell changed since this entry was pushed
     const unsigned mask = hullFaces(e.cell);
     double key;
@@ -374,7 +378,7 @@ Constrictor::fillResult(ConstrictionResult& result) const
   result.removed_continuation = continuation_;
   double six_volume = 0.0;
   for (std::uint32_t c = 0; c < dt_.numCells(); ++c) {
-    if (removed_[c])
+    if (state_[c].removed)
       continue;
     std::array<std::uint32_t, 4> cell;
     for (int i = 0; i < 4; ++i)
@@ -389,7 +393,7 @@ Constrictor::fillResult(ConstrictionResult& result) const
                   e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
                   e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
     for (int i = 0; i < 4; ++i)
-      if (removed_[dt_.neighbor(c, i)]) {
+      if (state_[dt_.neighbor(c, i)].removed) {
         // Outward: the reverse of the face's orientation towards vertex i.
         const int* f = kFaceTowards[i];
         result.triangles.push_back({cell[f[0]], cell[f[2]], cell[f[1]]});

@@ -707,6 +707,28 @@ TEST(GammaConstriction, CancelDuringConstriction)
   EXPECT_LT(fractions[1], 1.0);
 }
 
+// On a small cloud the only "constriction" report is the last one; the
+// callback returning false there must still cancel (the documented contract:
+// false cancels and the result is empty).
+TEST(GammaConstriction, CancelAtLastReport)
+{
+  const Cloud::Ptr cloud = loadPcd("bunny.pcd");
+  GC gc;
+  gc.setInputCloud(cloud);
+  std::vector<double> fractions;
+  gc.setProgressCallback([&fractions](const std::string& stage, double fraction) {
+    if (stage != "constriction")
+      return true;
+    fractions.push_back(fraction);
+    return false;
+  });
+  std::vector<pcl::Vertices> polygons;
+  gc.reconstruct(polygons);
+  ASSERT_FALSE(fractions.empty());
+  EXPECT_EQ(int(gc.getStatus().code), int(Code::Cancelled)) << gc.getStatus().message;
+  EXPECT_TRUE(polygons.empty()) << polygons.size() << " polygons after the callback said stop";
+}
+
 // --- class interface -------------------------------------------------------
 
 /** Makes the protected getClassName() callable. */
