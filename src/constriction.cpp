@@ -155,24 +155,7 @@ private:
   bool
   edgeOnHull(std::uint32_t c, int i, int j) const
   {
-    // Turn around the edge (as Delaunay3D::cellsAroundEdge, without the
-    // vector): from cell cur, cross the face opposite position k.
-    int k = 0;
-    while (k == i || k == j)
-      ++k;
-    int l = 6 - i - j - k;
-    std::uint32_t cur = c;
-    do {
-      if (state_[cur].removed)
-        return true;
-      const std::uint32_t next = dt_.neighbor(cur, k);
-      const int m = dt_.mirrorIndex(cur, k);
-      k = dt_.indexOf(next, dt_.vertex(cur, l));
-      l = m;
-      cur = next;
-    }
-    while (cur != c);
-    return false;
+    return dt_.anyCellAroundEdge(c, i, j, [&](std::uint32_t n) { return state_[n].removed != 0; });
   }
 
   /** The key of face i of c (gamma-indicator w.r.t. the opposite vertex). */
@@ -210,7 +193,7 @@ private:
     std::uint8_t removed = 0;    ///< outside the solid (infinite cells from the start)
   };
   std::vector<CellState> state_;
-  std::vector<char> on_hull_;            // per point
+  std::vector<char> on_hull_; // per point
   std::size_t hull_vertices_ = 0;
   CellHeap heap_;
   std::size_t one_face_ = 0, two_face_ = 0, continuation_ = 0;

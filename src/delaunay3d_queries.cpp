@@ -82,20 +82,10 @@ std::vector<std::uint32_t>
 Delaunay3D::cellsAroundEdge(std::uint32_t c, int i, int j) const
 {
   std::vector<std::uint32_t> ring;
-  int k = 0;
-  while (k == i || k == j)
-    ++k;
-  int l = 6 - i - j - k;
-  std::uint32_t cur = c;
-  do {
-    ring.push_back(cur);
-    const std::uint32_t next = neighbor(cur, k);
-    const int m = mirrorIndex(cur, k);
-    k = indexOf(next, vertex(cur, l));
-    l = m;
-    cur = next;
-  }
-  while (cur != c && ring.size() <= numCells());
+  anyCellAroundEdge(c, i, j, [&](std::uint32_t cell) {
+    ring.push_back(cell);
+    return false;
+  });
   return ring;
 }
 

@@ -41,7 +41,6 @@
 #include <cstdint>
 #include <fstream>
 #include <limits>
-#include <map>
 #include <random>
 #include <set>
 #include <string>
@@ -593,7 +592,7 @@ expectScaleInvariant(const std::vector<int>& exponents)
 }
 
 // A custom point type with double coordinates (the header-only template
-// through MeshConstruction): scaled by 2^100 and 2^-100, the bumpy sphere
+// through MeshConstruction): scaled by 2^+-100 and 2^+-200, the bumpy sphere
 // gives exactly the triangles of the unscaled one.
 TEST(GammaConstriction, DoublePointTypeScaled)
 {

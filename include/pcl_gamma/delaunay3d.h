@@ -183,6 +183,32 @@ public:
   std::vector<std::uint32_t>
   cellsAroundEdge(std::uint32_t c, int i, int j) const;
 
+  /** \brief Visit the cells around edge (\a c, \a i, \a j) in rotational
+   * order, starting with \a c, until \a stop(cell) returns true; returns
+   * whether it did. */
+  template <class Stop>
+  bool
+  anyCellAroundEdge(std::uint32_t c, int i, int j, Stop stop) const
+  {
+    int k = 0;
+    while (k == i || k == j)
+      ++k;
+    int l = 6 - i - j - k; // the four positions are i, j, k, l
+    std::uint32_t cur = c;
+    do {
+      if (stop(cur))
+        return true;
+      // Cross the face opposite k: it holds the edge and vertex(cur, l).
+      const std::uint32_t next = neighbor(cur, k);
+      const int m = mirrorIndex(cur, k);
+      k = indexOf(next, vertex(cur, l));
+      l = m;
+      cur = next;
+    }
+    while (cur != c);
+    return false;
+  }
+
   /**
    * \brief Check every invariant; on failure put a reason in \a why.
    *
