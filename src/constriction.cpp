@@ -345,9 +345,13 @@ Constrictor::run()
       return result;
     }
   }
+  if (options_.progress &&
+      !options_.progress("constriction", double(hull_vertices_) / double(nv))) {
+    result.status = ConstrictionResult::Status::Cancelled;
+    result.message = "cancelled by the progress callback";
+    return result;
+  }
   fillResult(result);
-  if (options_.progress)
-    options_.progress("constriction", double(hull_vertices_) / double(nv));
   return result;
 }
 
@@ -359,7 +363,8 @@ Constrictor::fillResult(ConstrictionResult& result) const
   result.removed_one_face = one_face_;
   result.removed_two_face = two_face_;
   result.removed_continuation = continuation_;
-  double six_volume = 0.0;
+  // In long double: the cube of coordinates near 1e+-150 leaves double's range.
+  long double six_volume = 0.0L;
   for (std::uint32_t c = 0; c < dt_.numCells(); ++c) {
     if (state_[c].removed)
       continue;
@@ -368,10 +373,10 @@ Constrictor::fillResult(ConstrictionResult& result) const
       cell[i] = dt_.vertex(c, i);
     result.interior_cells.push_back(cell);
     const double* a = dt_.point(cell[0]);
-    double e[3][3];
+    long double e[3][3];
     for (int k = 0; k < 3; ++k)
       for (int j = 0; j < 3; ++j)
-        e[k][j] = dt_.point(cell[k + 1])[j] - a[j];
+        e[k][j] = static_cast<long double>(dt_.point(cell[k + 1])[j]) - a[j];
     six_volume += e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
                   e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
                   e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
@@ -382,7 +387,7 @@ Constrictor::fillResult(ConstrictionResult& result) const
         result.triangles.push_back({cell[f[0]], cell[f[2]], cell[f[1]]});
       }
   }
-  result.volume = six_volume / 6.0;
+  result.volume = static_cast<double>(six_volume / 6.0L);
   for (std::uint32_t v = 0; v < dt_.numPoints(); ++v)
     if (!on_hull_[v] && dt_.representative(v) == v)
       result.inside.push_back(v);

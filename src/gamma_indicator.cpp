@@ -9,6 +9,7 @@
 
 #include <pcl_gamma/constriction.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace pcl_gamma
@@ -17,9 +18,22 @@ namespace pcl_gamma
 double
 gammaIndicator(const double* a, const double* b, const double* c, const double* d)
 {
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const double e[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+  double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  double e[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+  // The indicator is a ratio of lengths: scale the cell to unit size by a
+  // power of two (exact), so that the terms of degree 4 and 5 below neither
+  // overflow nor underflow for coordinates far from 1.
+  double largest = 0.0;
+  for (const double* x : {u, v, e})
+    for (int j = 0; j < 3; ++j)
+      largest = std::max(largest, std::fabs(x[j]));
+  if (!(largest > 0.0) || !std::isfinite(largest))
+    return 0.0;
+  const int k = std::ilogb(largest);
+  for (double* x : {u, v, e})
+    for (int j = 0; j < 3; ++j)
+      x[j] = std::ldexp(x[j], -k);
   auto dot = [](const double* x, const double* y) {
     return x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
   };

@@ -74,6 +74,9 @@ pcl::GammaConstriction<PointInT>::performReconstruction(std::vector<pcl::Vertice
   for (const std::uint32_t k : r.status.inside)
     status_.inside.push_back(map[k]);
 
+  if (status_.code == Code::BadInput && status_.skipped_nonfinite > 0)
+    status_.message += " (" + std::to_string(status_.skipped_nonfinite) +
+                       " points with NaN or infinite coordinates were skipped)";
   if (status_.code == Code::BadInput || status_.code == Code::Cancelled) {
     if (status_.code == Code::BadInput)
       PCL_ERROR("[pcl::%s::reconstruct] %s\n", getClassName().c_str(), status_.message.c_str());
