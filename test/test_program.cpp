@@ -27,8 +27,8 @@ const std::string kData = PCL_GAMMA_TEST_DATA_DIR;
 std::string
 tmp(const std::string& name)
 {
-  return std::string(::testing::TempDir()) + "pcl_gamma_program_" + std::to_string(getpid()) +
-         "_" + name;
+  return std::string(::testing::TempDir()) + "pcl_gamma_program_" + std::to_string(getpid()) + "_" +
+         name;
 }
 
 /** Runs the program with \a args; returns its exit status, stderr in \a err. */
