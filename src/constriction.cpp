@@ -169,7 +169,8 @@ private:
                           dt_.point(dt_.vertex(c, i)));
   }
 
-  /** DESIGN §1.3: may the present cell c be removed, and with which key? */
+  /** DESIGN §1.3: may the present cell c be removed, and with which key
+   * (computed only when \a key is not null)? */
   bool
   isRemovable(std::uint32_t c, unsigned mask, double* key) const;
 
@@ -210,14 +211,16 @@ Constrictor::isRemovable(std::uint32_t c, unsigned mask, double* key) const
     // One hull face abc: only if the opposite vertex d is not on the hull yet.
     if (on_hull_[dt_.vertex(c, faces[0])])
       return false;
-    *key = faceKey(c, faces[0]);
+    if (key)
+      *key = faceKey(c, faces[0]);
     return true;
   }
   if (k == 2) {
     // Hull faces abc and abd: only if the opposite edge cd is not on the hull.
     if (edgeOnHull(c, faces[0], faces[1]))
       return false;
-    *key = faceKey(c, faces[0]) + faceKey(c, faces[1]);
+    if (key)
+      *key = faceKey(c, faces[0]) + faceKey(c, faces[1]);
     return true;
   }
   return false; // three or four hull faces: never
@@ -228,9 +231,22 @@ Constrictor::push(std::uint32_t c)
 {
   if (state_[c].removed)
     return;
+  // The two-face test walks the ring of cells around an edge: a chain of
+  // cache misses on big inputs. It is left to the pop (which must check
+  // removability anyway), so a cell offered several times walks once.
+  const unsigned mask = hullFaces(c);
+  const int k = __builtin_popcount(mask);
   double key;
-  if (!isRemovable(c, hullFaces(c), &key))
+  if (k == 2) {
+    int f[2], m = 0;
+    for (int i = 0; i < 4; ++i)
+      if (mask & (1u << i))
+        f[m++] = i;
+    key = faceKey(c, f[0]) + faceKey(c, f[1]);
+  }
+  else if (k != 1 || !isRemovable(c, mask, &key)) {
     return;
+  }
   heap_.push(HeapEntry{key, c, state_[c].stamp});
 }
 
@@ -319,10 +335,11 @@ Constrictor::run()
     heap_.pop();
     if (state_[e.cell].removed || e.stamp != state_[e.cell].stamp)
       continue; // stale: the cell changed since this entry was pushed
+    // Same stamp, same hull faces, same key: only removability can have
+    // changed (its opposite vertex or edge may have reached the hull).
     const unsigned mask = hullFaces(e.cell);
-    double key;
-    if (!isRemovable(e.cell, mask, &key))
-      continue; // its opposite vertex or edge reached the hull meanwhile
+    if (!isRemovable(e.cell, mask, nullptr))
+      continue;
     if (completed && __builtin_popcount(mask) != 2)
       continue;
     remove(e.cell, mask);
