@@ -37,6 +37,7 @@ endif()
 
 add_library(pcl_gamma SHARED
   src/predicates.cpp
+  src/lens_predicate.cpp
   src/spatial_sort.cpp
   src/delaunay3d.cpp
   src/delaunay3d_queries.cpp

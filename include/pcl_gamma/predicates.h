@@ -121,6 +121,18 @@ int
 incirclePerturbedLex(const double* a, const double* b, const double* c, const double* d);
 
 /**
+ * \brief Is \a x in the open lens of triangle abc for the gamma-graph
+ * parameter \a gamma_c in [-1, 0] (DESIGN §1.1)? The lens is the
+ * intersection of the two balls of radius R = r / (1 - |c|) through a, b, c
+ * whose centres lie on opposite sides of the triangle's plane (r its
+ * circumradius); x is inside exactly when gamma(abc; x) < c. c = 0 gives the
+ * open diametral ball, c = -1 the empty set. Exact for any finite input;
+ * false when abc is co-linear or c is outside [-1, 0].
+ */
+bool
+inLens(const double* a, const double* b, const double* c, const double* x, double gamma_c);
+
+/**
  * \brief The exact stages on their own, without the filter, so that tests can
  * exercise each one. Expansion arithmetic is used when the input's exponent
  * range allows it (it falls back to big integers otherwise); BigInteger
