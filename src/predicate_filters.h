@@ -31,13 +31,12 @@ namespace filters
 // overflows or underflows. eps = 2^-53, the unit roundoff of round-to-nearest.
 inline constexpr double kEps = 0x1p-53;
 inline constexpr double kOrient2dBound = (3.0 + 16.0 * kEps) * kEps;
-inline constexpr double kOrient3dBound = (7.0 + 56.0 * kEps) * kEps;
 inline constexpr double kIncircleBound = (10.0 + 96.0 * kEps) * kEps;
-inline constexpr double kInsphereBound = (16.0 + 224.0 * kEps) * kEps;
 
-// The same bounds for a floating-point type F with unit roundoff u: the
-// analysis holds for any binary format, so the filters are also run in
-// x87 extended precision (u = 2^-64) as a second stage.
+// orient3d and insphere: (7 + 56u)u and (16 + 224u)u for a floating-point
+// type F with unit roundoff u. The analysis holds for any binary format, so
+// these filters also run in x87 extended precision (u = 2^-64) as a second
+// stage.
 struct BoundCoefficients
 {
   double a, b; // bound = (a + b u) u
