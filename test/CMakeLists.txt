@@ -39,3 +39,10 @@ if(PCL_GAMMA_BUILD_SAMPLES)
     PCL_GAMMA_PROGRAM="$<TARGET_FILE:pcl_gamma_reconstruct>")
   add_dependencies(test_program pcl_gamma_reconstruct)
 endif()
+
+# The renderer draws the main job's mesh (a PNG comes out).
+if(PCL_GAMMA_BUILD_SAMPLES)
+  add_test(NAME render_ply
+    COMMAND sh -c "$<TARGET_FILE:pcl_gamma_reconstruct> --quiet ${CMAKE_CURRENT_SOURCE_DIR}/data/bunny.pcd render_test.ply && ${PCL_GAMMA_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/samples/render_ply.py render_test.ply render_test.png && head -c 8 render_test.png | od -An -tx1 | grep -q '89 50 4e 47 0d 0a 1a 0a'"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endif()
