@@ -13,10 +13,13 @@
  * Every predicate returns the exact sign (-1, 0, +1) of a polynomial in the
  * input coordinates, for any finite double input. Each one first evaluates
  * the polynomial in floating point and accepts the result when it exceeds a
- * proven error bound (the bound is written beside the filter in
- * predicates.cpp); otherwise it re-evaluates exactly, with expansion
- * arithmetic when no overflow or underflow can occur and with big integers
- * when the exponent range of the input is extreme (1e-300 .. 1e+300).
+ * proven error bound (each bound is written beside its filter in
+ * src/predicate_filters.h, src/predicates_dd.h, src/lens_predicate.cpp).
+ * orient3d and insphere then try exact double evaluation (small lattices),
+ * x87 extended precision and double-word arithmetic, each with its bound.
+ * Otherwise the polynomial is evaluated exactly, with expansion arithmetic
+ * when no overflow or underflow can occur and with big integers when the
+ * exponent range of the input is extreme (1e-300 .. 1e+300).
  *
  * Points are pointers to 2 (2D) or 3 (3D) consecutive doubles.
  */
