@@ -169,10 +169,56 @@ private:
                           dt_.point(dt_.vertex(c, i)));
   }
 
-  /** DESIGN §1.3: may the present cell c be removed, and with which key
-   * (computed only when \a key is not null)? */
+  /** DESIGN §1.2: the key of a cell whose hull faces are \a mask, the sum
+   * of those faces' gamma-indicators. */
+  double
+  removalKey(std::uint32_t c, unsigned mask) const
+  {
+    double key = 0.0;
+    for (int i = 0; i < 4; ++i)
+      if (mask & (1u << i))
+        key += faceKey(c, i);
+    return key;
+  }
+
+  /** DESIGN §1.3: may the present cell c, with hull faces \a mask, be
+   * removed? */
   bool
-  isRemovable(std::uint32_t c, unsigned mask, double* key) const;
+  isRemovable(std::uint32_t c, unsigned mask) const;
+
+  void
+  markOnHull(std::uint32_t v)
+  {
+    if (!on_hull_[v]) {
+      on_hull_[v] = 1;
+      ++hull_vertices_;
+    }
+  }
+
+  /** The hull faces of the present cell c, oriented outwards (the reverse of
+   * each face's orientation towards its opposite vertex). */
+  template <class Out>
+  void
+  hullTrianglesOf(std::uint32_t c, Out& out) const
+  {
+    for (int i = 0; i < 4; ++i)
+      if (state_[dt_.neighbor(c, i)].removed) {
+        const int* f = kFaceTowards[i];
+        out.push_back({dt_.vertex(c, f[0]), dt_.vertex(c, f[2]), dt_.vertex(c, f[1])});
+      }
+  }
+
+  /** Reports progress; true when the callback asks to stop. */
+  bool
+  cancelled(ConstrictionResult& result) const
+  {
+    if (!options_.progress ||
+        options_.progress("constriction", double(hull_vertices_) / double(dt_.numVertices())))
+      return false;
+    result.status = ConstrictionResult::Status::Cancelled;
+    result.message = "cancelled by the progress callback";
+    return true;
+  }
 
   void
   push(std::uint32_t c);
@@ -201,28 +247,16 @@ private:
 };
 
 bool
-Constrictor::isRemovable(std::uint32_t c, unsigned mask, double* key) const
+Constrictor::isRemovable(std::uint32_t c, unsigned mask) const
 {
   int faces[4], k = 0;
   for (int i = 0; i < 4; ++i)
     if (mask & (1u << i))
       faces[k++] = i;
-  if (k == 1) {
-    // One hull face abc: only if the opposite vertex d is not on the hull yet.
-    if (on_hull_[dt_.vertex(c, faces[0])])
-      return false;
-    if (key)
-      *key = faceKey(c, faces[0]);
-    return true;
-  }
-  if (k == 2) {
-    // Hull faces abc and abd: only if the opposite edge cd is not on the hull.
-    if (edgeOnHull(c, faces[0], faces[1]))
-      return false;
-    if (key)
-      *key = faceKey(c, faces[0]) + faceKey(c, faces[1]);
-    return true;
-  }
+  if (k == 1) // one hull face abc: only if the opposite vertex d is not on the hull yet
+    return !on_hull_[dt_.vertex(c, faces[0])];
+  if (k == 2) // hull faces abc and abd: only if the opposite edge cd is not on the hull
+    return !edgeOnHull(c, faces[0], faces[1]);
   return false; // three or four hull faces: never
 }
 
@@ -236,31 +270,16 @@ Constrictor::push(std::uint32_t c)
   // removability anyway), so a cell offered several times walks once.
   const unsigned mask = hullFaces(c);
   const int k = __builtin_popcount(mask);
-  double key;
-  if (k == 2) {
-    int f[2], m = 0;
-    for (int i = 0; i < 4; ++i)
-      if (mask & (1u << i))
-        f[m++] = i;
-    key = faceKey(c, f[0]) + faceKey(c, f[1]);
-  }
-  else if (k != 1 || !isRemovable(c, mask, &key)) {
-    return;
-  }
-  heap_.push(HeapEntry{key, c, state_[c].stamp});
+  if (k == 2 || (k == 1 && isRemovable(c, mask)))
+    heap_.push(HeapEntry{removalKey(c, mask), c, state_[c].stamp});
 }
 
 void
 Constrictor::remove(std::uint32_t c, unsigned mask)
 {
   markRemoved(c);
-  for (int i = 0; i < 4; ++i) {
-    const std::uint32_t v = dt_.vertex(c, i);
-    if (!on_hull_[v]) {
-      on_hull_[v] = 1;
-      ++hull_vertices_;
-    }
-  }
+  for (int i = 0; i < 4; ++i)
+    markOnHull(dt_.vertex(c, i));
   // The neighbours' hull faces changed: their old heap entries are stale.
   for (int i = 0; i < 4; ++i) {
     const std::uint32_t n = dt_.neighbor(c, i);
@@ -276,11 +295,13 @@ Constrictor::remove(std::uint32_t c, unsigned mask)
     for (int i = 0; i < 4; ++i)
       if (!(mask & (1u << i)))
         rest[m++] = i;
-    for (const std::uint32_t n : dt_.cellsAroundEdge(c, rest[0], rest[1]))
+    dt_.anyCellAroundEdge(c, rest[0], rest[1], [&](std::uint32_t n) {
       if (!state_[n].removed) {
         ++state_[n].stamp;
         push(n);
       }
+      return false;
+    });
   }
 }
 
@@ -288,15 +309,9 @@ bool
 Constrictor::hullIsSphere(std::string* why) const
 {
   std::vector<std::array<std::uint32_t, 3>> triangles;
-  for (std::uint32_t c = 0; c < dt_.numCells(); ++c) {
-    if (state_[c].removed)
-      continue;
-    for (int i = 0; i < 4; ++i)
-      if (state_[dt_.neighbor(c, i)].removed) {
-        const int* f = kFaceTowards[i];
-        triangles.push_back({dt_.vertex(c, f[0]), dt_.vertex(c, f[2]), dt_.vertex(c, f[1])});
-      }
-  }
+  for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
+    if (!state_[c].removed)
+      hullTrianglesOf(c, triangles);
   return detail::isClosedSphere(triangles, why);
 }
 
@@ -316,10 +331,7 @@ Constrictor::run()
       std::uint32_t t[3];
       dt_.hullTriangle(c, t);
       for (const std::uint32_t v : t)
-        if (!on_hull_[v]) {
-          on_hull_[v] = 1;
-          ++hull_vertices_;
-        }
+        markOnHull(v);
     }
   for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
     if (dt_.isInfinite(c))
@@ -338,7 +350,7 @@ Constrictor::run()
     // Same stamp, same hull faces, same key: only removability can have
     // changed (its opposite vertex or edge may have reached the hull).
     const unsigned mask = hullFaces(e.cell);
-    if (!isRemovable(e.cell, mask, nullptr))
+    if (!isRemovable(e.cell, mask))
       continue;
     if (completed && __builtin_popcount(mask) != 2)
       continue;
@@ -355,19 +367,11 @@ Constrictor::run()
         return result;
       }
     }
-    if (options_.progress && (++steps & 4095u) == 0 &&
-        !options_.progress("constriction", double(hull_vertices_) / double(nv))) {
-      result.status = ConstrictionResult::Status::Cancelled;
-      result.message = "cancelled by the progress callback";
+    if ((++steps & 4095u) == 0 && cancelled(result))
       return result;
-    }
   }
-  if (options_.progress &&
-      !options_.progress("constriction", double(hull_vertices_) / double(nv))) {
-    result.status = ConstrictionResult::Status::Cancelled;
-    result.message = "cancelled by the progress callback";
+  if (cancelled(result))
     return result;
-  }
   fillResult(result);
   return result;
 }
@@ -397,12 +401,7 @@ Constrictor::fillResult(ConstrictionResult& result) const
     six_volume += e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
                   e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
                   e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
-    for (int i = 0; i < 4; ++i)
-      if (state_[dt_.neighbor(c, i)].removed) {
-        // Outward: the reverse of the face's orientation towards vertex i.
-        const int* f = kFaceTowards[i];
-        result.triangles.push_back({cell[f[0]], cell[f[2]], cell[f[1]]});
-      }
+    hullTrianglesOf(c, result.triangles);
   }
   result.volume = static_cast<double>(six_volume / 6.0L);
   for (std::uint32_t v = 0; v < dt_.numPoints(); ++v)
