@@ -44,6 +44,11 @@ add_library(pcl_gamma SHARED
   src/gamma_indicator.cpp
   src/hull_check.cpp
   src/constriction.cpp
+  src/simplex_meet.cpp
+  src/uniform_grid.cpp
+  src/surface.cpp
+  src/gamma_graph.cpp
+  src/augmentation.cpp
   src/reconstruction.cpp
   src/gamma_constriction.cpp
   src/xyz_io.cpp

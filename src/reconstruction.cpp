@@ -19,15 +19,17 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
   Reconstruction out;
   ReconstructionStatus& status = out.status;
   status.points = n;
-  std::string note;
   if (!(options.gamma_c >= -1.0 && options.gamma_c <= 0.0)) {
     status.code = ReconstructionStatus::Code::BadInput;
     status.message = "gamma c must be in [-1, 0], got " + std::to_string(options.gamma_c);
     return out;
   }
-  if (options.gamma_c < 0.0)
-    note = " (c = " + std::to_string(options.gamma_c) +
-           " asked for, but the gamma(c<0) augmentation is not implemented yet: c = 0 used)";
+  if (options.auto_augment && !(options.augmentation_step > 0.0 && options.augmentation_step <= 1.0)) {
+    status.code = ReconstructionStatus::Code::BadInput;
+    status.message = "the augmentation step must be in (0, 1], got " +
+                     std::to_string(options.augmentation_step);
+    return out;
+  }
   status.c_used = 0.0;
 
   if (options.progress && !options.progress("delaunay", 0.0)) {
@@ -56,6 +58,18 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
   t0 = Clock::now();
   ConstrictionResult r = constrict(dt, copt);
   status.seconds_constriction = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (r.status == ConstrictionResult::Status::Locked &&
+      (options.gamma_c < 0.0 || options.auto_augment)) {
+    AugmentationOptions aopt;
+    aopt.gamma_c = options.gamma_c < 0.0 ? options.gamma_c : -options.augmentation_step;
+    aopt.step = options.auto_augment ? options.augmentation_step : 0.0;
+    aopt.progress = copt.progress;
+    t0 = Clock::now();
+    r = augment(dt, r, aopt);
+    status.seconds_augmentation = std::chrono::duration<double>(Clock::now() - t0).count();
+    status.c_used = r.gamma_c;
+    status.cells_removed_gamma = r.removed_gamma;
+  }
   if (r.status == ConstrictionResult::Status::Cancelled ||
       r.status == ConstrictionResult::Status::Invalid) {
     status.code = r.status == ConstrictionResult::Status::Cancelled
@@ -66,7 +80,7 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
   }
   status.code =
       r.complete() ? ReconstructionStatus::Code::Complete : ReconstructionStatus::Code::Locked;
-  status.message = r.message + note;
+  status.message = r.message;
   status.inside = std::move(r.inside);
   status.triangles = r.triangles.size();
   out.triangles = std::move(r.triangles);

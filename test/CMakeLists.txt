@@ -21,6 +21,8 @@ pcl_gamma_add_gtest(test_delaunay3d test_delaunay3d.cpp)
 pcl_gamma_add_gtest(test_delaunay3d_validate test_delaunay3d_validate.cpp)
 pcl_gamma_add_gtest(test_constriction test_constriction.cpp hamilton_validator.cpp)
 pcl_gamma_add_gtest(test_gamma_constriction test_gamma_constriction.cpp hamilton_validator.cpp)
+pcl_gamma_add_gtest(test_augmentation_parts test_augmentation_parts.cpp)
+pcl_gamma_add_gtest(test_augmentation test_augmentation.cpp hamilton_validator.cpp)
 
 # package.xml must parse with catkin_pkg (python3-catkin-pkg is a Debian
 # package for the system python, hence /usr/bin/python3).

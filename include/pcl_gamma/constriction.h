@@ -58,10 +58,12 @@ struct ConstrictionResult
   std::size_t removed_one_face = 0;     ///< cells removed with one hull face
   std::size_t removed_two_face = 0;     ///< cells removed with two hull faces
   std::size_t removed_continuation = 0; ///< of the two-face ones, after completion
+  std::size_t removed_gamma = 0;        ///< cells removed by the γ(c) augmentation
+  double gamma_c = 0.0;                 ///< the graph parameter c at the end
 
   /** \brief The remaining cells, which tetrahedrize the solid (§1.6). */
   std::vector<std::array<std::uint32_t, 4>> interior_cells;
-  /** \brief Enclosed volume (sum of the remaining cells' volumes). */
+  /** \brief Enclosed volume. */
   double volume = 0.0;
 
   bool

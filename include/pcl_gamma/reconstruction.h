@@ -4,6 +4,7 @@
  */
 #pragma once
 
+#include <pcl_gamma/augmentation.h>
 #include <pcl_gamma/constriction.h>
 #include <pcl_gamma/delaunay3d.h>
 
@@ -22,9 +23,13 @@ namespace pcl_gamma
 struct ReconstructionOptions
 {
   /** \brief The gamma-graph parameter c in [-1, 0]; 0 is the Delaunay graph.
-   * c < 0 (the augmentation, DESIGN §1.1) is not implemented yet: it is
-   * reported in the status message and c = 0 is used. */
+   * With c < 0 the Delaunay cells are carved first and, where that locks,
+   * cells of γ(c) (DESIGN §1.1, §1.4). */
   double gamma_c = 0.0;
+  /** \brief When the carving locks, go on with c lowered by
+   * augmentation_step at a time, down to -1 (DESIGN §1.4). */
+  bool auto_augment = true;
+  double augmentation_step = 0.1;
   /** \brief See ConstrictionOptions::continuation_threshold (off by default). */
   double continuation_threshold = -std::numeric_limits<double>::infinity();
   /** \brief Called with the stage ("delaunay", "constriction") and the
@@ -49,9 +54,11 @@ struct ReconstructionStatus
   std::size_t duplicates_merged = 0;
   std::size_t triangles = 0;
   std::vector<std::uint32_t> inside; ///< indices (into the given points) left inside
-  double c_used = 0.0;
+  double c_used = 0.0; ///< the smallest c the result needed (0: the Delaunay graph)
+  std::size_t cells_removed_gamma = 0; ///< cells removed on γ(c), c < 0
   double seconds_delaunay = 0.0;
   double seconds_constriction = 0.0;
+  double seconds_augmentation = 0.0; ///< 0 when nothing locked
 
   bool
   complete() const
@@ -66,12 +73,15 @@ struct Reconstruction
 {
   ReconstructionStatus status;
   std::vector<std::array<std::uint32_t, 3>> triangles; ///< outward oriented
+  /** Empty when cells of γ(c) were removed (the solid is then no union of
+   * Delaunay cells). */
   std::vector<std::array<std::uint32_t, 4>> interior_tetrahedra;
   double volume = 0.0;
 };
 
 /** \brief The whole method on plain coordinates (\a n points, x,y,z triples):
- * Delaunay tetrahedrization, then constriction. Never throws on bad input:
+ * Delaunay tetrahedrization, constriction, and the γ(c) augmentation where
+ * the constriction locks. Never throws on bad input:
  * the status says what is wrong. */
 Reconstruction
 reconstruct(const double* xyz,

@@ -1,0 +1,194 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+// Closed-simplex intersection by signs of orientation determinants only, so
+// every answer is exact. Co-planar configurations are decided in a 2D
+// projection along a coordinate axis (dropping a coordinate is exact); the
+// axis is one along which the reference triangle does not project to a line.
+
+#include "simplex_meet.h"
+
+#include <pcl_gamma/predicates.h>
+
+#include <algorithm>
+
+namespace pcl_gamma
+{
+namespace detail
+{
+namespace
+{
+
+using predicates::orient2d;
+using predicates::orient3d;
+
+struct Projection
+{
+  int u, v; // the two kept coordinates
+  void
+  apply(const double* p, double* out) const
+  {
+    out[0] = p[u];
+    out[1] = p[v];
+  }
+};
+
+Projection
+projectionFor(const double* a, const double* b, const double* c)
+{
+  for (int drop = 2; drop >= 0; --drop) {
+    const Projection pr{drop == 0 ? 1 : 0, drop == 2 ? 1 : 2};
+    double pa[2], pb[2], pc[2];
+    pr.apply(a, pa);
+    pr.apply(b, pb);
+    pr.apply(c, pc);
+    if (orient2d(pa, pb, pc) != 0)
+      return pr;
+  }
+  return Projection{0, 1}; // co-linear triangle: excluded by the callers
+}
+
+/** x on the closed segment pq, given that the three are co-linear. */
+bool
+betweenCollinear(const double* p, const double* q, const double* x)
+{
+  for (int k = 0; k < 2; ++k)
+    if (x[k] < std::min(p[k], q[k]) || x[k] > std::max(p[k], q[k]))
+      return false;
+  return true;
+}
+
+bool
+segmentsMeet2d(const double* p, const double* q, const double* a, const double* b)
+{
+  const int o1 = orient2d(p, q, a), o2 = orient2d(p, q, b);
+  const int o3 = orient2d(a, b, p), o4 = orient2d(a, b, q);
+  if (o1 * o2 < 0 && o3 * o4 < 0)
+    return true;
+  return (o1 == 0 && betweenCollinear(p, q, a)) || (o2 == 0 && betweenCollinear(p, q, b)) ||
+         (o3 == 0 && betweenCollinear(a, b, p)) || (o4 == 0 && betweenCollinear(a, b, q));
+}
+
+bool
+inClosedTriangle2d(const double* a, const double* b, const double* c, const double* x)
+{
+  const int s1 = orient2d(a, b, x), s2 = orient2d(b, c, x), s3 = orient2d(c, a, x);
+  return !((s1 > 0 || s2 > 0 || s3 > 0) && (s1 < 0 || s2 < 0 || s3 < 0));
+}
+
+/** Is x in the closed wedge at apex p spanned by rays pa and pb (angle < pi)? */
+bool
+inClosedWedge2d(const double* p, const double* a, const double* b, const double* x)
+{
+  const int o = orient2d(p, a, b);
+  return orient2d(p, a, x) * o >= 0 && orient2d(p, x, b) * o >= 0;
+}
+
+/** Two triangles sharing the edge pq, with other vertices x and y. */
+bool
+edgeSharingMeetProperly(const double* p, const double* q, const double* x, const double* y)
+{
+  if (orient3d(p, q, x, y) != 0)
+    return true; // distinct planes: they meet on line pq only, i.e. in pq
+  const Projection pr = projectionFor(p, q, x);
+  double pp[2], pq[2], px[2], py[2];
+  pr.apply(p, pp);
+  pr.apply(q, pq);
+  pr.apply(x, px);
+  pr.apply(y, py);
+  return orient2d(pp, pq, px) * orient2d(pp, pq, py) < 0; // on opposite sides of pq
+}
+
+/** Two triangles p a b and p c d sharing only the vertex p. */
+bool
+vertexSharingMeetProperly(
+    const double* p, const double* a, const double* b, const double* c, const double* d)
+{
+  // Off p, each triangle's intersection with the other's plane ends on the
+  // edge opposite p (or is empty); so if they meet beyond p, that edge of one
+  // meets the other.
+  if (segmentMeetsTriangle(a, b, p, c, d) || segmentMeetsTriangle(c, d, p, a, b))
+    return false;
+  if (orient3d(p, a, b, c) != 0 || orient3d(p, a, b, d) != 0)
+    return true;
+  // Co-planar: they also overlap when their angles at p overlap.
+  const Projection pr = projectionFor(p, a, b);
+  double pp[2], pa[2], pb[2], pc[2], pd[2];
+  pr.apply(p, pp);
+  pr.apply(a, pa);
+  pr.apply(b, pb);
+  pr.apply(c, pc);
+  pr.apply(d, pd);
+  return !(inClosedWedge2d(pp, pa, pb, pc) || inClosedWedge2d(pp, pa, pb, pd) ||
+           inClosedWedge2d(pp, pc, pd, pa) || inClosedWedge2d(pp, pc, pd, pb));
+}
+
+} // namespace
+
+bool
+segmentMeetsTriangle(
+    const double* p, const double* q, const double* a, const double* b, const double* c)
+{
+  const int o1 = orient3d(a, b, c, p), o2 = orient3d(a, b, c, q);
+  if (o1 * o2 > 0)
+    return false;
+  if (o1 == 0 && o2 == 0) {
+    const Projection pr = projectionFor(a, b, c);
+    double pp[2], pq[2], pa[2], pb[2], pc[2];
+    pr.apply(p, pp);
+    pr.apply(q, pq);
+    pr.apply(a, pa);
+    pr.apply(b, pb);
+    pr.apply(c, pc);
+    return inClosedTriangle2d(pa, pb, pc, pp) || inClosedTriangle2d(pa, pb, pc, pq) ||
+           segmentsMeet2d(pp, pq, pa, pb) || segmentsMeet2d(pp, pq, pb, pc) ||
+           segmentsMeet2d(pp, pq, pc, pa);
+  }
+  // The line pq crosses the plane in one point, which is on the segment; it
+  // is in the closed triangle when the line passes no edge on the wrong side.
+  const int s1 = orient3d(p, q, a, b), s2 = orient3d(p, q, b, c), s3 = orient3d(p, q, c, a);
+  return !((s1 > 0 || s2 > 0 || s3 > 0) && (s1 < 0 || s2 < 0 || s3 < 0));
+}
+
+bool
+inClosedTetrahedron(
+    const double* a, const double* b, const double* c, const double* d, const double* x)
+{
+  const int o = orient3d(a, b, c, d);
+  return orient3d(x, b, c, d) * o >= 0 && orient3d(a, x, c, d) * o >= 0 &&
+         orient3d(a, b, x, d) * o >= 0 && orient3d(a, b, c, x) * o >= 0;
+}
+
+bool
+meetOnlyInSharedFaceCoords(const double* const s[3],
+                           const double* const t[3],
+                           const bool s_shared[3],
+                           const bool t_shared[3])
+{
+  const int k = int(s_shared[0]) + int(s_shared[1]) + int(s_shared[2]);
+  if (k == 3)
+    return false;
+  if (k == 2) {
+    const int si = !s_shared[0] ? 0 : !s_shared[1] ? 1 : 2; // s's own vertex
+    const int ti = !t_shared[0] ? 0 : !t_shared[1] ? 1 : 2;
+    return edgeSharingMeetProperly(s[(si + 1) % 3], s[(si + 2) % 3], s[si], t[ti]);
+  }
+  if (k == 1) {
+    const int si = s_shared[0] ? 0 : s_shared[1] ? 1 : 2; // the shared vertex
+    const int ti = t_shared[0] ? 0 : t_shared[1] ? 1 : 2;
+    return vertexSharingMeetProperly(
+        s[si], s[(si + 1) % 3], s[(si + 2) % 3], t[(ti + 1) % 3], t[(ti + 2) % 3]);
+  }
+  // Disjoint vertex sets: two triangles meet exactly when an edge of one meets
+  // the other (in a plane or across).
+  for (int i = 0; i < 3; ++i) {
+    if (segmentMeetsTriangle(s[i], s[(i + 1) % 3], t[0], t[1], t[2]) ||
+        segmentMeetsTriangle(t[i], t[(i + 1) % 3], s[0], s[1], s[2]))
+      return false;
+  }
+  return true;
+}
+
+} // namespace detail
+} // namespace pcl_gamma

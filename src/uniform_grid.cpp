@@ -1,0 +1,127 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include "uniform_grid.h"
+
+namespace pcl_gamma
+{
+namespace detail
+{
+
+void
+GridGeometry::init(const double lo[3], const double hi[3], std::size_t target_cells)
+{
+  double ext[3], vol = 1.0, maxext = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    lo_[k] = lo[k];
+    ext[k] = hi[k] - lo[k];
+    maxext = std::max(maxext, ext[k]);
+  }
+  if (!(maxext > 0.0) || !std::isfinite(maxext)) {
+    inv_size_ = 1.0;
+    dim_[0] = dim_[1] = dim_[2] = 1;
+    return;
+  }
+  // Flat extents count as a tenth of the largest so that a planar set still
+  // gets a sensible cell size.
+  for (int k = 0; k < 3; ++k)
+    vol *= std::max(ext[k], maxext * 0.1);
+  const double size = std::cbrt(vol / double(std::max<std::size_t>(target_cells, 1)));
+  inv_size_ = 1.0 / size;
+  for (int k = 0; k < 3; ++k)
+    dim_[k] = int(std::min(std::max(std::ceil(ext[k] * inv_size_), 1.0), 2048.0));
+}
+
+void
+PointGrid::build(const double* xyz, const std::vector<std::uint32_t>& ids)
+{
+  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (const std::uint32_t v : ids)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], xyz[3 * std::size_t(v) + k]);
+      hi[k] = std::max(hi[k], xyz[3 * std::size_t(v) + k]);
+    }
+  grid_.init(lo, hi, std::max<std::size_t>(ids.size() / 2, 1));
+  start_.assign(grid_.numCells() + 1, 0);
+  for (const std::uint32_t v : ids)
+    ++start_[grid_.cellOf(xyz + 3 * std::size_t(v)) + 1];
+  for (std::size_t i = 1; i < start_.size(); ++i)
+    start_[i] += start_[i - 1];
+  ids_.resize(ids.size());
+  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+  for (const std::uint32_t v : ids)
+    ids_[fill[grid_.cellOf(xyz + 3 * std::size_t(v))]++] = v;
+}
+
+void
+TriangleGrid::boxOf(const Triangle& t, double lo[3], double hi[3]) const
+{
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = hi[k] = xyz_[3 * std::size_t(t[0]) + k];
+    for (int i = 1; i < 3; ++i) {
+      lo[k] = std::min(lo[k], xyz_[3 * std::size_t(t[i]) + k]);
+      hi[k] = std::max(hi[k], xyz_[3 * std::size_t(t[i]) + k]);
+    }
+  }
+}
+
+void
+TriangleGrid::storeBox(std::uint32_t id, const Triangle& t)
+{
+  if (box_lo_.size() < 3 * (std::size_t(id) + 1)) {
+    box_lo_.resize(3 * (std::size_t(id) + 1));
+    box_hi_.resize(3 * (std::size_t(id) + 1));
+  }
+  boxOf(t, &box_lo_[3 * std::size_t(id)], &box_hi_[3 * std::size_t(id)]);
+}
+
+void
+TriangleGrid::build(const double* xyz,
+                    const double lo[3],
+                    const double hi[3],
+                    const std::vector<Triangle>& triangles)
+{
+  xyz_ = xyz;
+  grid_.init(lo, hi, std::max<std::size_t>(triangles.size() / 2, 1));
+  box_lo_.resize(3 * triangles.size());
+  box_hi_.resize(3 * triangles.size());
+  start_.assign(grid_.numCells() + 1, 0);
+  for (std::uint32_t t = 0; t < triangles.size(); ++t) {
+    storeBox(t, triangles[t]);
+    const double* l = &box_lo_[3 * std::size_t(t)];
+    const double* h = &box_hi_[3 * std::size_t(t)];
+    if (grid_.countCells(l, h) > kBigCells)
+      big_.push_back(t);
+    else
+      grid_.forEachCell(l, h, [&](std::size_t cell) { ++start_[cell + 1]; });
+  }
+  for (std::size_t i = 1; i < start_.size(); ++i)
+    start_[i] += start_[i - 1];
+  ids_.resize(start_.back());
+  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+  for (std::uint32_t t = 0, b = 0; t < triangles.size(); ++t) {
+    if (b < big_.size() && big_[b] == t) {
+      ++b;
+      continue;
+    }
+    grid_.forEachCell(&box_lo_[3 * std::size_t(t)],
+                      &box_hi_[3 * std::size_t(t)],
+                      [&](std::size_t cell) { ids_[fill[cell]++] = t; });
+  }
+}
+
+void
+TriangleGrid::add(std::uint32_t id, const Triangle& t)
+{
+  storeBox(id, t);
+  const double* l = &box_lo_[3 * std::size_t(id)];
+  const double* h = &box_hi_[3 * std::size_t(id)];
+  if (grid_.countCells(l, h) > kBigCells)
+    big_.push_back(id);
+  else
+    grid_.forEachCell(l, h, [&](std::size_t cell) { added_[cell].push_back(id); });
+}
+
+} // namespace detail
+} // namespace pcl_gamma

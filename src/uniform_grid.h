@@ -1,0 +1,205 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace pcl_gamma
+{
+namespace detail
+{
+
+/** A uniform grid of boxes over a bounding box. A coordinate's cell is
+ * floor((x - lo) / size), clamped; every step is monotone in x, so a query
+ * box [qlo, qhi] maps to a cell range that holds every point inside it
+ * exactly, without padding. */
+class GridGeometry
+{
+public:
+  /** About \a target_cells cubic cells over [lo, hi]. */
+  void
+  init(const double lo[3], const double hi[3], std::size_t target_cells);
+
+  int
+  cellCoord(int axis, double x) const
+  {
+    double t = std::floor((x - lo_[axis]) * inv_size_);
+    t = std::min(std::max(t, 0.0), double(dim_[axis] - 1));
+    return int(t);
+  }
+  std::size_t
+  index(int i, int j, int k) const
+  {
+    return (std::size_t(k) * std::size_t(dim_[1]) + std::size_t(j)) * std::size_t(dim_[0]) +
+           std::size_t(i);
+  }
+  std::size_t
+  cellOf(const double* p) const
+  {
+    return index(cellCoord(0, p[0]), cellCoord(1, p[1]), cellCoord(2, p[2]));
+  }
+  std::size_t
+  numCells() const
+  {
+    return std::size_t(dim_[0]) * std::size_t(dim_[1]) * std::size_t(dim_[2]);
+  }
+  int
+  dim(int axis) const
+  {
+    return dim_[axis];
+  }
+  double
+  cellSize() const
+  {
+    return 1.0 / inv_size_;
+  }
+
+  /** Visit the indices of the cells that meet box [qlo, qhi]. */
+  template <class F>
+  void
+  forEachCell(const double qlo[3], const double qhi[3], F f) const
+  {
+    int a[3], b[3];
+    for (int k = 0; k < 3; ++k) {
+      a[k] = cellCoord(k, qlo[k]);
+      b[k] = cellCoord(k, qhi[k]);
+    }
+    for (int k = a[2]; k <= b[2]; ++k)
+      for (int j = a[1]; j <= b[1]; ++j)
+        for (int i = a[0]; i <= b[0]; ++i)
+          f(index(i, j, k));
+  }
+  /** Cells meeting the box, counted without visiting them. */
+  std::size_t
+  countCells(const double qlo[3], const double qhi[3]) const
+  {
+    std::size_t n = 1;
+    for (int k = 0; k < 3; ++k)
+      n *= std::size_t(cellCoord(k, qhi[k]) - cellCoord(k, qlo[k]) + 1);
+    return n;
+  }
+
+private:
+  double lo_[3] = {0, 0, 0};
+  double inv_size_ = 1.0;
+  int dim_[3] = {1, 1, 1};
+};
+
+/** Point ids bucketed by grid cell (compressed rows), for box queries. */
+class PointGrid
+{
+public:
+  /** \a xyz: coordinates of all points; \a ids: the ones to index. */
+  void
+  build(const double* xyz, const std::vector<std::uint32_t>& ids);
+
+  const GridGeometry&
+  geometry() const
+  {
+    return grid_;
+  }
+
+  /** Visit every indexed point in box [qlo, qhi] (and possibly some near it). */
+  template <class F>
+  void
+  forEachInBox(const double qlo[3], const double qhi[3], F f) const
+  {
+    grid_.forEachCell(qlo, qhi, [&](std::size_t cell) {
+      for (std::uint32_t i = start_[cell]; i < start_[cell + 1]; ++i)
+        f(ids_[i]);
+    });
+  }
+
+  /** Visit the indexed points in one cell. */
+  template <class F>
+  void
+  forEachInCell(std::size_t cell, F f) const
+  {
+    for (std::uint32_t i = start_[cell]; i < start_[cell + 1]; ++i)
+      f(ids_[i]);
+  }
+
+private:
+  GridGeometry grid_;
+  std::vector<std::uint32_t> start_, ids_;
+};
+
+/** Triangles bucketed by the grid cells their bounding boxes meet; triangles
+ * spanning very many cells are kept in one list checked by every query.
+ * Triangles can be added after the build; removed ones are filtered by the
+ * caller (ids are never reused). */
+class TriangleGrid
+{
+public:
+  using Triangle = std::array<std::uint32_t, 3>;
+
+  void
+  build(const double* xyz,
+        const double lo[3],
+        const double hi[3],
+        const std::vector<Triangle>& triangles);
+  void
+  add(std::uint32_t id, const Triangle& t);
+
+  /** Visit (once each) the triangles whose bounding boxes meet box [qlo, qhi]. */
+  template <class F>
+  void
+  forEachNear(const double qlo[3], const double qhi[3], F f)
+  {
+    ++stamp_;
+    auto visit = [&](std::uint32_t t) {
+      if (t >= seen_.size())
+        seen_.resize(std::size_t(t) + 1024, 0);
+      if (seen_[t] == stamp_)
+        return;
+      seen_[t] = stamp_;
+      if (boxesMeet(t, qlo, qhi))
+        f(t);
+    };
+    grid_.forEachCell(qlo, qhi, [&](std::size_t cell) {
+      for (std::uint32_t i = start_[cell]; i < start_[cell + 1]; ++i)
+        visit(ids_[i]);
+      const auto it = added_.find(cell);
+      if (it != added_.end())
+        for (const std::uint32_t t : it->second)
+          visit(t);
+    });
+    for (const std::uint32_t t : big_)
+      visit(t);
+  }
+
+private:
+  static constexpr std::size_t kBigCells = 64;
+
+  void
+  boxOf(const Triangle& t, double lo[3], double hi[3]) const;
+  bool
+  boxesMeet(std::uint32_t t, const double qlo[3], const double qhi[3]) const
+  {
+    const double* l = &box_lo_[3 * std::size_t(t)];
+    const double* h = &box_hi_[3 * std::size_t(t)];
+    return l[0] <= qhi[0] && h[0] >= qlo[0] && l[1] <= qhi[1] && h[1] >= qlo[1] &&
+           l[2] <= qhi[2] && h[2] >= qlo[2];
+  }
+  void
+  storeBox(std::uint32_t id, const Triangle& t);
+
+  const double* xyz_ = nullptr;
+  GridGeometry grid_;
+  std::vector<std::uint32_t> start_, ids_, big_;
+  std::unordered_map<std::size_t, std::vector<std::uint32_t>> added_;
+  std::vector<double> box_lo_, box_hi_;
+  std::vector<std::uint32_t> seen_;
+  std::uint32_t stamp_ = 0;
+};
+
+} // namespace detail
+} // namespace pcl_gamma
