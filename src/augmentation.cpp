@@ -87,6 +87,17 @@ private:
   remove(const Candidate& k);
   double
   twoFaceKey(std::uint32_t face, int edge) const;
+  /** Reports progress; true (and the result says so) when asked to stop. */
+  bool
+  stopRequested(ConstrictionResult& result) const
+  {
+    if (!options_.progress ||
+        options_.progress("augmentation", double(vertices_ - inside_count_) / double(vertices_)))
+      return false;
+    result.status = ConstrictionResult::Status::Cancelled;
+    result.message = "cancelled by the progress callback";
+    return true;
+  }
 
   const Delaunay3D& dt_;
   const AugmentationOptions& options_;
@@ -367,19 +378,16 @@ Augmenter::round(double c, ConstrictionResult& result, bool& cancelled)
   bool progress = false;
   std::size_t steps = 0;
   while (!heap_.empty() && inside_count_ > 0) {
+    if ((steps++ & 255u) == 0 && stopRequested(result)) {
+      cancelled = true;
+      return false;
+    }
     const Candidate k = heap_.top();
     heap_.pop();
     if (!removable(k, c))
       continue;
     remove(k);
     progress = true;
-    if ((++steps & 255u) == 0 && options_.progress &&
-        !options_.progress("augmentation", double(vertices_ - inside_count_) / double(vertices_))) {
-      cancelled = true;
-      result.status = ConstrictionResult::Status::Cancelled;
-      result.message = "cancelled by the progress callback";
-      return false;
-    }
   }
   while (!heap_.empty())
     heap_.pop();
