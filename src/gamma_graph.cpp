@@ -73,42 +73,65 @@ GammaGraph::lensIsEmpty(std::uint32_t u, std::uint32_t v, std::uint32_t w, doubl
   const double* a = dt_.point(u);
   const double* b = dt_.point(v);
   const double* c = dt_.point(w);
-  // Every point of the lens is within the diametral ball, hence within 2r of
-  // a. r = |ab| |bc| |ca| / (2 |(b-a) x (c-a)|); the cross product's rounding
-  // error is far below 1e-13 |b-a| |c-a| per component, so subtracting that
-  // gives an upper bound on r (no bound: search everywhere).
-  double e1[3], e2[3], e3[3];
+  // Every point of the lens is within the closed diametral ball B(m, r).
+  // m and r are computed in floating point; "slack" bounds their error
+  // generously (the rounding of the circumcentre grows like l^3 / |n| and
+  // l^5 / |n|^2 for edge length l and normal n = (b-a) x (c-a)), so a point
+  // farther than r + slack from m is certainly outside the lens. When |n| is
+  // not clearly above its own rounding error, search everywhere.
+  double e1[3], e2[3];
   for (int k = 0; k < 3; ++k) {
     e1[k] = b[k] - a[k];
     e2[k] = c[k] - a[k];
-    e3[k] = c[k] - b[k];
   }
-  const double cx = e1[1] * e2[2] - e1[2] * e2[1];
-  const double cy = e1[2] * e2[0] - e1[0] * e2[2];
-  const double cz = e1[0] * e2[1] - e1[1] * e2[0];
-  const double l1 = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
-  const double l2 = std::sqrt(e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2]);
-  const double l3 = std::sqrt(e3[0] * e3[0] + e3[1] * e3[1] + e3[2] * e3[2]);
-  const double cross = std::sqrt(cx * cx + cy * cy + cz * cz);
-  const double err = 1e-13 * l1 * l2;
+  const double n[3] = {e1[1] * e2[2] - e1[2] * e2[1],
+                       e1[2] * e2[0] - e1[0] * e2[2],
+                       e1[0] * e2[1] - e1[1] * e2[0]};
+  const double l1 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2];
+  const double l2 = e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2];
+  const double nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+  const double lmax = std::sqrt(std::max(l1, std::max(l2, (c[0] - b[0]) * (c[0] - b[0]) +
+                                                              (c[1] - b[1]) * (c[1] - b[1]) +
+                                                              (c[2] - b[2]) * (c[2] - b[2]))));
+  const double nlen = std::sqrt(nn);
+  double m[3], reach = HUGE_VAL;
+  if (nlen > 1e-12 * lmax * lmax && std::isfinite(nn) && std::isfinite(lmax * lmax * lmax)) {
+    // m - a = (l1 (e2 x n) + l2 (n x e1)) / (2 |n|^2)
+    double s[3];
+    for (int k = 0; k < 3; ++k) {
+      const int i = (k + 1) % 3, j = (k + 2) % 3;
+      s[k] = l1 * (e2[i] * n[j] - e2[j] * n[i]) + l2 * (n[i] * e1[j] - n[j] * e1[i]);
+    }
+    double r2 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const double d = s[k] / (2.0 * nn);
+      m[k] = a[k] + d;
+      r2 += d * d;
+    }
+    const double l3 = lmax * lmax * lmax;
+    const double slack = 1e-9 * (l3 / nlen + (l3 / nlen) * (lmax * lmax / nlen)) +
+                         1e-12 * (std::fabs(a[0]) + std::fabs(a[1]) + std::fabs(a[2]));
+    reach = std::sqrt(r2) + slack;
+  }
+  if (!std::isfinite(reach))
+    reach = HUGE_VAL;
   double lo[3], hi[3];
-  if (cross > 2.0 * err && std::isfinite(l1 * l2 * l3)) {
-    const double reach = (1.0 + 1e-9) * l1 * l2 * l3 / (cross - err);
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = a[k] - reach;
-      hi[k] = a[k] + reach;
-    }
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = reach == HUGE_VAL ? -HUGE_VAL : m[k] - reach;
+    hi[k] = reach == HUGE_VAL ? HUGE_VAL : m[k] + reach;
   }
-  else {
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = -HUGE_VAL;
-      hi[k] = HUGE_VAL;
-    }
-  }
+  const double reach2 = reach * reach;
   bool empty = true;
   grid_.forEachInBox(lo, hi, [&](std::uint32_t x) {
     if (!empty || x == u || x == v || x == w)
       return;
+    if (reach != HUGE_VAL) {
+      const double* y = dt_.point(x);
+      const double d2 = (y[0] - m[0]) * (y[0] - m[0]) + (y[1] - m[1]) * (y[1] - m[1]) +
+                        (y[2] - m[2]) * (y[2] - m[2]);
+      if (d2 > reach2)
+        return; // outside the diametral ball, so outside the lens
+    }
     ++lens_tests;
     if (predicates::inLens(a, b, c, dt_.point(x), gamma_c))
       empty = false;

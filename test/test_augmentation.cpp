@@ -55,12 +55,17 @@ xyzFilesIn(const std::string& dir)
   return names;
 }
 
+/** The corpus was collected with pcl_gamma_reconstruct, which reads points
+ * into pcl::PointXYZ: the coordinates are rounded to float as there (two of
+ * the jittered lattices lock only so). */
 std::vector<double>
 load(const std::string& path)
 {
   std::vector<double> xyz;
   std::string error;
   EXPECT_TRUE(pcl_gamma::readXyz(path, xyz, &error)) << path << ": " << error;
+  for (double& x : xyz)
+    x = double(float(x));
   return xyz;
 }
 
