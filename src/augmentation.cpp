@@ -16,6 +16,8 @@
 #include <pcl_gamma/predicates.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <memory>
 #include <queue>
@@ -114,6 +116,7 @@ private:
   /** Per vertex on the hull: the vertices inside that it is near. */
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> near_;
   std::size_t one_face_ = 0, two_face_ = 0;
+  std::size_t n_offer_ = 0, n_pop_ = 0, n_rej_vertex_ = 0, n_rej_graph_ = 0, n_rej_embed_ = 0, n_rounds_ = 0;
 };
 
 void
@@ -173,6 +176,7 @@ Augmenter::offerOneFace(std::uint32_t face, std::uint32_t w)
   k.face = face;
   k.apex = w;
   k.edge = -1;
+  ++n_offer_;
   heap_.push(k);
 }
 
@@ -214,20 +218,27 @@ Augmenter::offerTwoFace(std::uint32_t face, int edge)
   k.face = face;
   k.apex = Surface::kNone;
   k.edge = edge;
+  ++n_offer_;
   heap_.push(k);
 }
 
 void
 Augmenter::offerAround(std::uint32_t face)
 {
-  for (int e = 0; e < 3; ++e)
-    offerTwoFace(face, e);
+  // Only near the vertices inside: a new face elsewhere would let two-face
+  // removals spread over the whole surface.
+  bool near = false;
   for (const std::uint32_t v : surface_.triangle(face)) {
     const auto it = near_.find(v);
-    if (it != near_.end())
-      for (const std::uint32_t w : it->second)
-        offerOneFace(face, w);
+    if (it == near_.end())
+      continue;
+    near = true;
+    for (const std::uint32_t w : it->second)
+      offerOneFace(face, w);
   }
+  if (near)
+    for (int e = 0; e < 3; ++e)
+      offerTwoFace(face, e);
 }
 
 bool
@@ -310,14 +321,21 @@ Augmenter::removable(const Candidate& k, double c)
     n_fresh = 2;
   }
   const std::uint32_t cell[4] = {a, b, f, d};
-  if (!noVertexIn(cell))
+  ++n_pop_;
+  if (!noVertexIn(cell)) {
+    ++n_rej_vertex_;
     return false;
+  }
   for (int i = 0; i < n_fresh; ++i)
-    if (!graph_->contains(fresh[i][0], fresh[i][1], fresh[i][2], c))
+    if (!embedded(fresh[i])) {
+      ++n_rej_embed_;
       return false;
+    }
   for (int i = 0; i < n_fresh; ++i)
-    if (!embedded(fresh[i]))
+    if (!graph_->contains(fresh[i][0], fresh[i][1], fresh[i][2], c)) {
+      ++n_rej_graph_;
       return false;
+    }
   return true;
 }
 
@@ -340,10 +358,7 @@ Augmenter::remove(const Candidate& k)
     // Edge ab left the hull: two-face cells whose opposite edge it was may
     // be removable now; they lie around a and b.
     for (const std::uint32_t v : {t[k.edge], t[(k.edge + 1) % 3]})
-      surface_.forEachAround(v, [&](std::uint32_t s) {
-        for (int e = 0; e < 3; ++e)
-          offerTwoFace(s, e);
-      });
+      surface_.forEachAround(v, [&](std::uint32_t s) { offerAround(s); });
   }
   for (const std::uint32_t s : fresh)
     triangles_.add(s, surface_.triangle(s));
@@ -433,7 +448,14 @@ Augmenter::run(const ConstrictionResult& locked)
     result.gamma_c = c;
     offered_.clear();
     while (inside_count_ > 0 && round(c, result, cancelled)) {
+      ++n_rounds_;
     }
+    if (std::getenv("PCL_GAMMA_TRACE"))
+      std::fprintf(stderr,
+                   "c %.2f: inside %zu rounds %zu offered %zu popped %zu rejected vertex %zu "
+                   "embed %zu graph %zu removed %zu+%zu lens queries %zu tests %zu\n",
+                   c, inside_count_, n_rounds_, n_offer_, n_pop_, n_rej_vertex_, n_rej_embed_,
+                   n_rej_graph_, one_face_, two_face_, graph_->lens_queries, graph_->lens_tests);
     if (cancelled)
       return result;
     if (inside_count_ == 0 || c <= -1.0 || !(options_.step > 0.0))

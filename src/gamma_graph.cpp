@@ -15,7 +15,7 @@ namespace detail
 {
 
 GammaGraph::GammaGraph(const Delaunay3D& dt, const PointGrid& grid)
-: dt_(dt), grid_(grid), incident_(dt.incidentCells())
+: dt_(dt), grid_(grid), incident_(dt.incidentCells()), seen_(dt.numCells(), 0)
 {}
 
 bool
@@ -50,6 +50,11 @@ GammaGraph::isDelaunayTriangle(std::uint32_t u, std::uint32_t v, std::uint32_t w
   // then turn around that edge looking for w.
   star_.clear();
   star_.push_back(incident_[u]);
+  if (++stamp_ == 0) {
+    std::fill(seen_.begin(), seen_.end(), 0u);
+    stamp_ = 1;
+  }
+  seen_[incident_[u]] = stamp_;
   for (std::size_t next = 0; next < star_.size(); ++next) {
     const std::uint32_t c = star_[next];
     const int iu = dt_.indexOf(c, u), iv = dt_.indexOf(c, v);
@@ -59,8 +64,10 @@ GammaGraph::isDelaunayTriangle(std::uint32_t u, std::uint32_t v, std::uint32_t w
       if (i == iu)
         continue;
       const std::uint32_t n = dt_.neighbor(c, i);
-      if (std::find(star_.begin(), star_.end(), n) == star_.end())
+      if (seen_[n] != stamp_) {
+        seen_[n] = stamp_;
         star_.push_back(n);
+      }
     }
   }
   return false;

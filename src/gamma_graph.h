@@ -74,6 +74,8 @@ private:
   const PointGrid& grid_;
   std::vector<std::uint32_t> incident_; // one cell per vertex
   std::vector<std::uint32_t> star_;     // scratch for the star of a vertex
+  std::vector<std::uint32_t> seen_;     // per cell: stamp_ when in star_
+  std::uint32_t stamp_ = 0;
   std::unordered_map<Key, Known, KeyHash> known_;
 };
 
