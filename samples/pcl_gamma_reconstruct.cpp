@@ -37,10 +37,11 @@ const char* const kUsage =
     "  INPUT:  .pcd, .ply, .obj, or .xyz (x y z per line, # comments)\n"
     "  OUTPUT: .ply, .obj, .vtk or .stl\n"
     "options:\n"
-    "  -c VALUE              gamma-graph parameter in [-1, 0] (default 0; c < 0 is\n"
-    "                        not implemented yet and falls back to 0)\n"
-    "  --no-auto-augment     do not retry locked regions with smaller c (there is\n"
-    "                        no automatic augmentation yet: accepted, no effect)\n"
+    "  -c VALUE              gamma-graph parameter in [-1, 0] (default 0: Delaunay;\n"
+    "                        c < 0 adds gamma(c) tetrahedra where the carving locks)\n"
+    "  --no-auto-augment     when the carving locks, stop there instead of retrying\n"
+    "                        with c lowered step by step down to -1\n"
+    "  --augment-step STEP   the step of c when retrying, in (0, 1] (default 0.1)\n"
     "  --continue THRESHOLD  after completion, remove two-face cells with key below\n"
     "                        THRESHOLD (default: off)\n"
     "  --stats FILE.json     write the statistics as one JSON object\n"
@@ -53,6 +54,8 @@ struct Options
 {
   std::string input, output, stats;
   double c = 0.0;
+  bool auto_augment = true;
+  double augment_step = 0.1;
   double continuation = -HUGE_VAL;
   bool progress = false;
   bool quiet = false;
@@ -105,6 +108,12 @@ parse(int argc, char** argv, Options& o)
       o.stats = v;
     }
     else if (a == "--no-auto-augment") {
+      o.auto_augment = false;
+    }
+    else if (a == "--augment-step") {
+      const char* v = value();
+      if (!v || !parseDouble(v, o.augment_step) || !(o.augment_step > 0.0 && o.augment_step <= 1.0))
+        return usageError("--augment-step needs a number in (0, 1]");
     }
     else if (a == "--progress")
       o.progress = true;
@@ -161,9 +170,11 @@ jsonStats(const pcl::GammaConstriction<pcl::PointXYZ>::Status& s,
     list += (i ? "," : "") + std::to_string(s.inside[i]);
   field("missed_indices", list + "]");
   field("c_used", num(s.c_used));
+  field("cells_removed_gamma", std::to_string(s.cells_removed_gamma));
   field("seconds",
         "{\"load\":" + num(load) + ",\"delaunay\":" + num(s.seconds_delaunay) +
-            ",\"constriction\":" + num(s.seconds_constriction) + ",\"total\":" + num(total) + "}");
+            ",\"constriction\":" + num(s.seconds_constriction) +
+            ",\"augmentation\":" + num(s.seconds_augmentation) + ",\"total\":" + num(total) + "}");
   return j + "}\n";
 }
 
@@ -199,6 +210,8 @@ main(int argc, char** argv)
   pcl::GammaConstriction<pcl::PointXYZ> gc;
   gc.setInputCloud(cloud);
   gc.setGammaC(o.c);
+  gc.setAutoAugment(o.auto_augment);
+  gc.setAugmentationStep(o.augment_step);
   gc.setContinuationThreshold(o.continuation);
   if (o.progress)
     gc.setProgressCallback([](const std::string& stage, double fraction) {
@@ -242,6 +255,12 @@ main(int argc, char** argv)
                 status.complete() ? "complete: every point is on the mesh" : "INCOMPLETE",
                 status.seconds_delaunay,
                 status.seconds_constriction);
+    if (status.c_used < 0.0)
+      std::printf("the Delaunay carving locked; %zu gamma(c) tetrahedra down to c = %.2f "
+                  "carried it on (%.3f s)\n",
+                  status.cells_removed_gamma,
+                  status.c_used,
+                  status.seconds_augmentation);
     std::printf("wrote %s (view it with: pcl_viewer %s, from Debian's pcl-tools, or any mesh "
                 "viewer)\n",
                 o.output.c_str(),

@@ -16,9 +16,9 @@
 #include <pcl_gamma/predicates.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <memory>
 #include <queue>
 #include <unordered_map>
@@ -55,7 +55,9 @@ class Augmenter
 {
 public:
   Augmenter(const Delaunay3D& dt, const AugmentationOptions& options)
-  : dt_(dt), options_(options), inside_(dt.numPoints(), 0)
+  : dt_(dt)
+  , options_(options)
+  , inside_(dt.numPoints(), 0)
   {}
 
   ConstrictionResult
@@ -116,7 +118,8 @@ private:
   /** Per vertex on the hull: the vertices inside that it is near. */
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> near_;
   std::size_t one_face_ = 0, two_face_ = 0;
-  std::size_t n_offer_ = 0, n_pop_ = 0, n_rej_vertex_ = 0, n_rej_graph_ = 0, n_rej_embed_ = 0, n_rounds_ = 0;
+  std::size_t n_offer_ = 0, n_pop_ = 0, n_rej_vertex_ = 0, n_rej_graph_ = 0, n_rej_embed_ = 0,
+              n_rounds_ = 0;
 };
 
 void
@@ -454,8 +457,18 @@ Augmenter::run(const ConstrictionResult& locked)
       std::fprintf(stderr,
                    "c %.2f: inside %zu rounds %zu offered %zu popped %zu rejected vertex %zu "
                    "embed %zu graph %zu removed %zu+%zu lens queries %zu tests %zu\n",
-                   c, inside_count_, n_rounds_, n_offer_, n_pop_, n_rej_vertex_, n_rej_embed_,
-                   n_rej_graph_, one_face_, two_face_, graph_->lens_queries, graph_->lens_tests);
+                   c,
+                   inside_count_,
+                   n_rounds_,
+                   n_offer_,
+                   n_pop_,
+                   n_rej_vertex_,
+                   n_rej_embed_,
+                   n_rej_graph_,
+                   one_face_,
+                   two_face_,
+                   graph_->lens_queries,
+                   graph_->lens_tests);
     if (cancelled)
       return result;
     if (inside_count_ == 0 || c <= -1.0 || !(options_.step > 0.0))
@@ -497,8 +510,8 @@ Augmenter::run(const ConstrictionResult& locked)
   else {
     result.status = ConstrictionResult::Status::Locked;
     result.message = "locked even with the gamma graph at c = " + std::to_string(result.gamma_c) +
-                     ": " + std::to_string(inside_count_) + " of " +
-                     std::to_string(vertices_) + " vertices are still inside";
+                     ": " + std::to_string(inside_count_) + " of " + std::to_string(vertices_) +
+                     " vertices are still inside";
   }
   return result;
 }

@@ -15,7 +15,10 @@ namespace detail
 {
 
 GammaGraph::GammaGraph(const Delaunay3D& dt, const PointGrid& grid)
-: dt_(dt), grid_(grid), incident_(dt.incidentCells()), seen_(dt.numCells(), 0)
+: dt_(dt)
+, grid_(grid)
+, incident_(dt.incidentCells())
+, seen_(dt.numCells(), 0)
 {}
 
 bool
@@ -59,7 +62,8 @@ GammaGraph::isDelaunayTriangle(std::uint32_t u, std::uint32_t v, std::uint32_t w
     const std::uint32_t c = star_[next];
     const int iu = dt_.indexOf(c, u), iv = dt_.indexOf(c, v);
     if (iv >= 0)
-      return dt_.anyCellAroundEdge(c, iu, iv, [&](std::uint32_t n) { return dt_.indexOf(n, w) >= 0; });
+      return dt_.anyCellAroundEdge(
+          c, iu, iv, [&](std::uint32_t n) { return dt_.indexOf(n, w) >= 0; });
     for (int i = 0; i < 4; ++i) {
       if (i == iu)
         continue;
@@ -91,15 +95,16 @@ GammaGraph::lensIsEmpty(std::uint32_t u, std::uint32_t v, std::uint32_t w, doubl
     e1[k] = b[k] - a[k];
     e2[k] = c[k] - a[k];
   }
-  const double n[3] = {e1[1] * e2[2] - e1[2] * e2[1],
-                       e1[2] * e2[0] - e1[0] * e2[2],
-                       e1[0] * e2[1] - e1[1] * e2[0]};
+  const double n[3] = {
+      e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
   const double l1 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2];
   const double l2 = e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2];
   const double nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
-  const double lmax = std::sqrt(std::max(l1, std::max(l2, (c[0] - b[0]) * (c[0] - b[0]) +
-                                                              (c[1] - b[1]) * (c[1] - b[1]) +
-                                                              (c[2] - b[2]) * (c[2] - b[2]))));
+  const double lmax =
+      std::sqrt(std::max(l1,
+                         std::max(l2,
+                                  (c[0] - b[0]) * (c[0] - b[0]) + (c[1] - b[1]) * (c[1] - b[1]) +
+                                      (c[2] - b[2]) * (c[2] - b[2]))));
   const double nlen = std::sqrt(nn);
   double m[3], reach = HUGE_VAL;
   if (nlen > 1e-12 * lmax * lmax && std::isfinite(nn) && std::isfinite(lmax * lmax * lmax)) {

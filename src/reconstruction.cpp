@@ -24,10 +24,11 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
     status.message = "gamma c must be in [-1, 0], got " + std::to_string(options.gamma_c);
     return out;
   }
-  if (options.auto_augment && !(options.augmentation_step > 0.0 && options.augmentation_step <= 1.0)) {
+  if (options.auto_augment &&
+      !(options.augmentation_step > 0.0 && options.augmentation_step <= 1.0)) {
     status.code = ReconstructionStatus::Code::BadInput;
-    status.message = "the augmentation step must be in (0, 1], got " +
-                     std::to_string(options.augmentation_step);
+    status.message =
+        "the augmentation step must be in (0, 1], got " + std::to_string(options.augmentation_step);
     return out;
   }
   status.c_used = 0.0;

@@ -78,7 +78,8 @@ public:
       f(t);
       const int i = tri_[t][0] == v ? 0 : tri_[t][1] == v ? 1 : 2;
       t = nbr_[t][i]; // across the edge leaving v
-    } while (t != start);
+    }
+    while (t != start);
   }
 
   /** Is uv an edge of the surface? */

@@ -186,8 +186,8 @@ private:
   {
     const double* l = &box_lo_[3 * std::size_t(t)];
     const double* h = &box_hi_[3 * std::size_t(t)];
-    return l[0] <= qhi[0] && h[0] >= qlo[0] && l[1] <= qhi[1] && h[1] >= qlo[1] &&
-           l[2] <= qhi[2] && h[2] >= qlo[2];
+    return l[0] <= qhi[0] && h[0] >= qlo[0] && l[1] <= qhi[1] && h[1] >= qlo[1] && l[2] <= qhi[2] &&
+           h[2] >= qlo[2];
   }
   void
   storeBox(std::uint32_t id, const Triangle& t);

@@ -17,10 +17,11 @@
 
 #include <gtest/gtest.h>
 
+#include <dirent.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <dirent.h>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -111,11 +112,8 @@ checkResult(const std::vector<double>& xyz,
     ASSERT_EQ(r.status, ConstrictionResult::Status::Locked) << name << ": " << r.message;
     EXPECT_FALSE(r.inside.empty()) << name;
     std::vector<std::uint32_t> expected;
-    std::set_difference(all.begin(),
-                        all.end(),
-                        r.inside.begin(),
-                        r.inside.end(),
-                        std::back_inserter(expected));
+    std::set_difference(
+        all.begin(), all.end(), r.inside.begin(), r.inside.end(), std::back_inserter(expected));
     EXPECT_EQ(used, expected) << name << ": the vertices reported inside are not those missed";
     EXPECT_TRUE(isHamiltonPolyhedron(xyz, used, r.triangles, &why)) << name << ": " << why;
   }

@@ -223,9 +223,23 @@ checkComplete(const pcl::GammaConstriction<PointT>& gc,
     }
     sum += std::abs(tetrahedronVolume(xyz, t));
   }
-  EXPECT_FALSE(gc.getInteriorTetrahedra().empty()) << name;
+  // The interior tetrahedra are there unless gamma(c) cells were removed.
+  EXPECT_EQ(gc.getInteriorTetrahedra().empty(), status.cells_removed_gamma > 0) << name;
+  // The volume is the one the mesh encloses (and the tetrahedra's, if any).
+  double enclosed = 0.0;
+  for (const Triangle& t : triangles) {
+    const double* a = &xyz[3 * t[0]];
+    const double* b = &xyz[3 * t[1]];
+    const double* c = &xyz[3 * t[2]];
+    enclosed += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                 a[2] * (b[0] * c[1] - b[1] * c[0])) /
+                6.0;
+  }
   EXPECT_GT(gc.getVolume(), 0.0) << name;
-  EXPECT_NEAR(gc.getVolume(), sum, 1e-9 * sum) << name;
+  EXPECT_NEAR(gc.getVolume(), enclosed, 1e-6 * enclosed) << name;
+  if (!gc.getInteriorTetrahedra().empty()) {
+    EXPECT_NEAR(gc.getVolume(), sum, 1e-9 * sum) << name;
+  }
 }
 
 /** Samples of a sphere r(theta, phi), fixed seed. */
@@ -501,7 +515,7 @@ TEST(GammaConstriction, BadIndices)
 }
 
 // The gamma parameter: outside [-1, 0] (or NaN) is BadInput with the range in
-// the message; c < 0 says it is not implemented, uses c = 0 and still meshes.
+// the message; c < 0 on an input that does not lock gives the c = 0 mesh.
 TEST(GammaConstriction, GammaParameter)
 {
   const Cloud::Ptr cloud = loadPcd("bunny.pcd");
@@ -519,8 +533,8 @@ TEST(GammaConstriction, GammaParameter)
   pcl::PolygonMesh mesh;
   gc.reconstruct(mesh);
   const auto& status = gc.getStatus();
-  EXPECT_NE(status.message.find("not implemented"), std::string::npos) << status.message;
-  EXPECT_EQ(status.c_used, 0.0);
+  EXPECT_TRUE(status.message.empty()) << status.message;
+  EXPECT_EQ(status.c_used, 0.0); // nothing locked: no gamma(c) cell was needed
   const std::vector<double> xyz = coordinates(*cloud);
   checkComplete(gc, xyz, firstOfGroup(xyz, allIndices(cloud->size())), mesh.polygons, "c = -0.5");
 
@@ -533,6 +547,66 @@ TEST(GammaConstriction, GammaParameter)
   for (std::size_t t = 0; t < polygons.size(); ++t)
     EXPECT_EQ(polygons[t].vertices, mesh.polygons[t].vertices);
   EXPECT_TRUE(gc0.getStatus().message.empty()) << gc0.getStatus().message;
+}
+
+// A cloud on which the Delaunay carving locks (from test/data/locking):
+// by default the augmentation completes it; without it the lock is reported
+// with the points left inside as cloud indices, and the mesh is still valid
+// through the others.
+TEST(GammaConstriction, AutoAugmentation)
+{
+  std::vector<double> raw;
+  std::string error;
+  ASSERT_TRUE(pcl_gamma::readXyz(testData("locking/subset_bumpy_60pct.xyz"), raw, &error)) << error;
+  Cloud::Ptr cloud(new Cloud);
+  for (std::size_t i = 0; i + 2 < raw.size(); i += 3)
+    cloud->push_back(pcl::PointXYZ(float(raw[i]), float(raw[i + 1]), float(raw[i + 2])));
+  const std::vector<double> xyz = coordinates(*cloud);
+  const std::vector<std::uint32_t> all = firstOfGroup(xyz, allIndices(cloud->size()));
+
+  GC gc;
+  EXPECT_TRUE(gc.getAutoAugment());
+  EXPECT_EQ(gc.getAugmentationStep(), 0.1);
+  gc.setInputCloud(cloud);
+  pcl::PolygonMesh mesh;
+  gc.reconstruct(mesh);
+  checkComplete(gc, xyz, all, mesh.polygons, "augmented");
+  EXPECT_LT(gc.getStatus().c_used, 0.0);
+  EXPECT_GT(gc.getStatus().cells_removed_gamma, 0u);
+  EXPECT_GT(gc.getStatus().seconds_augmentation, 0.0);
+  EXPECT_TRUE(gc.getInteriorTetrahedra().empty());
+  EXPECT_GT(gc.getVolume(), 0.0);
+
+  gc.setAutoAugment(false);
+  std::vector<pcl::Vertices> polygons;
+  gc.reconstruct(polygons);
+  const auto& status = gc.getStatus();
+  EXPECT_EQ(status.code, Code::Locked);
+  EXPECT_EQ(status.c_used, 0.0);
+  ASSERT_FALSE(status.inside.empty());
+  EXPECT_NE(status.message.find("locked"), std::string::npos) << status.message;
+  std::vector<std::uint32_t> on_mesh;
+  for (const auto& p : polygons)
+    on_mesh.insert(on_mesh.end(), p.vertices.begin(), p.vertices.end());
+  std::sort(on_mesh.begin(), on_mesh.end());
+  on_mesh.erase(std::unique(on_mesh.begin(), on_mesh.end()), on_mesh.end());
+  for (const pcl::index_t i : status.inside)
+    EXPECT_FALSE(std::binary_search(on_mesh.begin(), on_mesh.end(), std::uint32_t(i))) << i;
+  EXPECT_EQ(on_mesh.size() + status.inside.size(), all.size());
+  std::vector<pcl_gamma_test::Triangle> triangles;
+  for (const auto& p : polygons)
+    triangles.push_back(
+        {std::uint32_t(p.vertices[0]), std::uint32_t(p.vertices[1]), std::uint32_t(p.vertices[2])});
+  std::string why;
+  EXPECT_TRUE(pcl_gamma_test::isHamiltonPolyhedron(xyz, on_mesh, triangles, &why)) << why;
+
+  // A bad step is bad input.
+  gc.setAutoAugment(true);
+  for (const double step : {0.0, -0.1, 1.5, kNaN}) {
+    gc.setAugmentationStep(step);
+    expectNoMesh(gc, "step " + std::to_string(step));
+    EXPECT_NE(gc.getStatus().message.find("step"), std::string::npos) << gc.getStatus().message;
+  }
 }
 
 // --- other point types, extreme coordinates --------------------------------

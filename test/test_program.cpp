@@ -154,7 +154,38 @@ TEST(Program, BadOptionsFailCleanly)
   EXPECT_EQ(run(kData + "/bunny.pcd " + out, &err), 1);
   EXPECT_NE(err.find("unknown output extension"), std::string::npos) << err;
   EXPECT_FALSE(exists(out));
+  EXPECT_EQ(run("--augment-step 0 " + kData + "/bunny.pcd " + tmp("x.ply"), &err), 1);
+  EXPECT_NE(err.find("(0, 1]"), std::string::npos) << err;
   EXPECT_EQ(run("--help", &err), 0);
+}
+
+std::string
+readAll(const std::string& path)
+{
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A cloud on which the Delaunay carving locks: exit 0 with the augmentation
+// (the stats say which c), exit 2 and the lock on stderr without it.
+TEST(Program, AugmentationOnAndOff)
+{
+  const std::string in = kData + "/locking/volume_cube_500.xyz";
+  const std::string stats = tmp("aug.json");
+  ASSERT_EQ(run("--stats " + stats + " " + in + " " + tmp("aug.ply")), 0);
+  const std::string on = readAll(stats);
+  EXPECT_NE(on.find("\"complete\":true"), std::string::npos) << on;
+  EXPECT_NE(on.find("\"c_used\":-0.1"), std::string::npos) << on;
+  EXPECT_EQ(on.find("\"cells_removed_gamma\":0"), std::string::npos) << on;
+  std::string err;
+  EXPECT_EQ(run("--no-auto-augment --stats " + stats + " " + in + " " + tmp("aug.ply"), &err), 2);
+  EXPECT_NE(err.find("left inside"), std::string::npos) << err;
+  const std::string off = readAll(stats);
+  EXPECT_NE(off.find("\"complete\":false"), std::string::npos) << off;
+  EXPECT_NE(off.find("\"missed\":4"), std::string::npos) << off;
+  EXPECT_NE(off.find("\"c_used\":0"), std::string::npos) << off;
 }
 
 } // namespace

@@ -70,10 +70,12 @@ public:
     std::size_t skipped_nonfinite = 0;
     std::size_t unique_points = 0; ///< vertices of the mesh
     std::size_t duplicates_merged = 0;
-    std::vector<index_t> inside; ///< input cloud indices left inside
-    double c_used = 0.0;
+    std::vector<index_t> inside;         ///< input cloud indices left inside
+    double c_used = 0.0;                 ///< the smallest c the mesh needed (0: Delaunay only)
+    std::size_t cells_removed_gamma = 0; ///< tetrahedra removed on the gamma(c) graph
     double seconds_delaunay = 0.0;
     double seconds_constriction = 0.0;
+    double seconds_augmentation = 0.0; ///< 0 when nothing locked
 
     /** \brief True when every point is on the mesh. */
     bool
@@ -98,9 +100,9 @@ public:
   }
 
   /** \brief Set the gamma-graph parameter c, -1 <= c <= 0 (default 0: the
-   * Delaunay graph). c < 0 adds the triangles of the gamma(c) graph (DESIGN
-   * §1.1); that augmentation is not implemented yet, so c = 0 is used and
-   * the status message says so. */
+   * Delaunay graph). With c < 0 the Delaunay tetrahedra are carved first and,
+   * where that locks, the tetrahedra of the gamma(c) graph (DESIGN §1.1,
+   * §1.4). */
   void
   setGammaC(double c)
   {
@@ -111,6 +113,35 @@ public:
   getGammaC() const
   {
     return gamma_c_;
+  }
+
+  /** \brief When the carving locks with points inside, go on with c lowered
+   * step by step down to -1 until every point is on the surface (default
+   * on). getStatus().c_used says which c was needed. */
+  void
+  setAutoAugment(bool on)
+  {
+    auto_augment_ = on;
+  }
+  /** \brief Get whether locks are retried with smaller c. */
+  bool
+  getAutoAugment() const
+  {
+    return auto_augment_;
+  }
+
+  /** \brief The step of c in the automatic augmentation, in (0, 1] (default
+   * 0.1; bench/README.md has the measurements behind it). */
+  void
+  setAugmentationStep(double step)
+  {
+    augmentation_step_ = step;
+  }
+  /** \brief Get the step of c in the automatic augmentation. */
+  double
+  getAugmentationStep() const
+  {
+    return augmentation_step_;
   }
 
   /** \brief After every point is on the surface, go on removing tetrahedra
@@ -144,7 +175,9 @@ public:
     return status_;
   }
 
-  /** \brief The tetrahedra that fill the reconstructed solid (last call). */
+  /** \brief The tetrahedra that fill the reconstructed solid (last call);
+   * empty when gamma(c) tetrahedra were removed (the solid is then not a
+   * union of Delaunay tetrahedra). */
   const std::vector<Tetrahedron>&
   getInteriorTetrahedra() const
   {
@@ -175,6 +208,8 @@ protected:
 
 private:
   double gamma_c_ = 0.0;
+  bool auto_augment_ = true;
+  double augmentation_step_ = 0.1;
   double continuation_threshold_ = -std::numeric_limits<double>::infinity();
   ProgressCallback progress_;
   Status status_;

@@ -53,8 +53,8 @@ struct ReconstructionStatus
   std::size_t unique_points = 0; ///< distinct points (vertices of the mesh)
   std::size_t duplicates_merged = 0;
   std::size_t triangles = 0;
-  std::vector<std::uint32_t> inside; ///< indices (into the given points) left inside
-  double c_used = 0.0; ///< the smallest c the result needed (0: the Delaunay graph)
+  std::vector<std::uint32_t> inside;   ///< indices (into the given points) left inside
+  double c_used = 0.0;                 ///< the smallest c the result needed (0: the Delaunay graph)
   std::size_t cells_removed_gamma = 0; ///< cells removed on γ(c), c < 0
   double seconds_delaunay = 0.0;
   double seconds_constriction = 0.0;

@@ -60,6 +60,8 @@ pcl::GammaConstriction<PointInT>::performReconstruction(std::vector<pcl::Vertice
 
   pcl_gamma::ReconstructionOptions options;
   options.gamma_c = gamma_c_;
+  options.auto_augment = auto_augment_;
+  options.augmentation_step = augmentation_step_;
   options.continuation_threshold = continuation_threshold_;
   options.progress = progress_;
   const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(xyz.data(), map.size(), options);
@@ -71,6 +73,8 @@ pcl::GammaConstriction<PointInT>::performReconstruction(std::vector<pcl::Vertice
   status_.c_used = r.status.c_used;
   status_.seconds_delaunay = r.status.seconds_delaunay;
   status_.seconds_constriction = r.status.seconds_constriction;
+  status_.seconds_augmentation = r.status.seconds_augmentation;
+  status_.cells_removed_gamma = r.status.cells_removed_gamma;
   for (const std::uint32_t k : r.status.inside)
     status_.inside.push_back(map[k]);
 
