@@ -155,6 +155,102 @@ TEST(AugmentationCorpus, LockingInputsLockAtZeroAndAreCarriedFurther)
   EXPECT_GT(completed, 0u);
 }
 
+/** Python's random.Random(seed).random() for a small non-negative int seed
+ * (MT19937 seeded by init_by_array with one 32-bit word, 53-bit doubles),
+ * so the test rebuilds the subsets that make_corpus.py defines. */
+class PythonRandom
+{
+public:
+  explicit PythonRandom(std::uint32_t seed)
+  {
+    constexpr int n = 624;
+    std::uint32_t mt[n];
+    mt[0] = 19650218u;
+    for (int i = 1; i < n; ++i)
+      mt[i] = 1812433253u * (mt[i - 1] ^ (mt[i - 1] >> 30)) + std::uint32_t(i);
+    int i = 1;
+    for (int k = n; k > 0; --k) { // one key word: the seed
+      mt[i] = (mt[i] ^ ((mt[i - 1] ^ (mt[i - 1] >> 30)) * 1664525u)) + seed;
+      if (++i >= n) {
+        mt[0] = mt[n - 1];
+        i = 1;
+      }
+    }
+    for (int k = n - 1; k > 0; --k) {
+      mt[i] = (mt[i] ^ ((mt[i - 1] ^ (mt[i - 1] >> 30)) * 1566083941u)) - std::uint32_t(i);
+      if (++i >= n) {
+        mt[0] = mt[n - 1];
+        i = 1;
+      }
+    }
+    mt[0] = 0x80000000u;
+    std::stringstream state; // a state read in is twisted before the next draw
+    for (const std::uint32_t w : mt)
+      state << w << ' ';
+    state >> engine_;
+  }
+  double
+  random()
+  {
+    const std::uint32_t a = std::uint32_t(engine_()) >> 5, b = std::uint32_t(engine_()) >> 6;
+    return (a * 67108864.0 + b) * (1.0 / 9007199254740992.0);
+  }
+
+private:
+  std::mt19937 engine_;
+};
+
+TEST(AugmentationCorpus, PythonRandomMatchesPython)
+{
+  PythonRandom r(
+      6); // python3 -c "import random; r = random.Random(6); print(r.random(), r.random())"
+  EXPECT_EQ(r.random(), 0.793340083761663);
+  EXPECT_EQ(r.random(), 0.8219540423197268);
+}
+
+// The extended set: subsets of the shared shapes (whose licences keep them
+// out of this repository) listed in locking/shared_subsets.txt.
+TEST(AugmentationCorpus, SharedSubsets)
+{
+  std::ifstream list(kCorpus + "/shared_subsets.txt");
+  ASSERT_TRUE(list.good());
+  std::string name;
+  std::uint32_t seed;
+  double fraction;
+  int found = 0;
+  std::size_t completed = 0;
+  while (list >> name >> seed >> fraction) {
+    const std::string path = std::string(PCL_GAMMA_SHARED_DATA_DIR) + "/" + name;
+    if (!std::ifstream(path).good())
+      continue;
+    ++found;
+    const std::vector<double> all = load(path);
+    std::vector<double> xyz;
+    PythonRandom r(seed);
+    for (std::size_t i = 0; i + 2 < all.size(); i += 3)
+      if (r.random() < fraction)
+        xyz.insert(xyz.end(), {all[i], all[i + 1], all[i + 2]});
+    const std::string label = name + " seed " + std::to_string(seed);
+    Delaunay3D dt;
+    ASSERT_TRUE(dt.build(xyz)) << label;
+    const ConstrictionResult locked = pcl_gamma::constrict(dt);
+    EXPECT_EQ(locked.status, ConstrictionResult::Status::Locked) << label << " no longer locks";
+    const ConstrictionResult aug = pcl_gamma::augment(dt, locked);
+    checkResult(xyz, dt, aug, label + " augmented");
+    completed += aug.complete();
+    std::printf("[ shared   ] %-32s %5zu vertices, %4zu inside at c = 0 -> %s (c = %.2f)\n",
+                label.c_str(),
+                aug.vertices,
+                locked.inside.size(),
+                aug.complete() ? "complete"
+                               : (std::to_string(aug.inside.size()) + " inside").c_str(),
+                aug.gamma_c);
+  }
+  if (found == 0)
+    GTEST_SKIP() << "no ../shared/data here";
+  std::printf("[ shared   ] %zu of %d locking subsets completed\n", completed, found);
+}
+
 TEST(AugmentationCorpus, ControlsAreUnchanged)
 {
   const std::vector<std::string> files = xyzFilesIn(kCorpus + "/controls");
