@@ -3,8 +3,10 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 // pcl_gamma_bench distance TRUTH.off POINTS.xyz [--continue THRESHOLD] [--samples K]
+//                                              [--no-augment] [--step S]
 //
-// Reconstructs POINTS (Delaunay + constriction) and measures how close the
+// Reconstructs POINTS (Delaunay + constriction, and the gamma(c) augmentation
+// where that locks, c stepping by S) and measures how close the
 // reconstructed mesh is to the ground-truth mesh TRUTH (OFF or OBJ). K points
 // are drawn uniformly by area on each mesh; for each, the exact Euclidean
 // distance to the other mesh is found with a bounding-volume hierarchy over
@@ -18,6 +20,7 @@
 #include "commands.h"
 #include "measure.h"
 
+#include <pcl_gamma/augmentation.h>
 #include <pcl_gamma/constriction.h>
 #include <pcl_gamma/delaunay3d.h>
 #include <pcl_gamma/xyz_io.h>
@@ -583,13 +586,24 @@ int
 runDistance(int argc, char** argv)
 {
   const char* const usage =
-      "usage: pcl_gamma_bench distance TRUTH.off POINTS.xyz [--continue THRESHOLD] [--samples K]";
+      "usage: pcl_gamma_bench distance TRUTH.off POINTS.xyz [--continue THRESHOLD] [--samples K] "
+      "[--no-augment] [--step S]";
   std::string truth_path, points_path;
   double threshold = -std::numeric_limits<double>::infinity();
   std::size_t samples = 200000;
+  bool augment = true;
+  pcl_gamma::AugmentationOptions aopt;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--continue" || arg == "--samples") {
+    if (arg == "--no-augment")
+      augment = false;
+    else if (arg == "--step" && i + 1 < argc) {
+      aopt.step = std::strtod(argv[++i], nullptr);
+      aopt.gamma_c = -aopt.step;
+      if (!(aopt.step > 0.0 && aopt.step <= 1.0))
+        return fail("--step must be in (0, 1]");
+    }
+    else if (arg == "--continue" || arg == "--samples") {
       if (i + 1 >= argc)
         return fail(arg + " needs a value");
       const char* value = argv[++i];
@@ -632,7 +646,10 @@ runDistance(int argc, char** argv)
     return fail(points_path + ": " + dt.status().message);
   pcl_gamma::ConstrictionOptions options;
   options.continuation_threshold = threshold;
-  const pcl_gamma::ConstrictionResult result = pcl_gamma::constrict(dt, options);
+  pcl_gamma::ConstrictionResult result = pcl_gamma::constrict(dt, options);
+  const std::size_t missed_at_c0 = result.inside.size();
+  if (augment && result.status == pcl_gamma::ConstrictionResult::Status::Locked)
+    result = pcl_gamma::augment(dt, result, aopt);
   if (result.status == pcl_gamma::ConstrictionResult::Status::Invalid ||
       result.status == pcl_gamma::ConstrictionResult::Status::Cancelled)
     return fail(points_path + ": constriction failed: " + result.message);
@@ -664,7 +681,8 @@ runDistance(int argc, char** argv)
   const double hausdorff =
       std::isnan(h_tm) || std::isnan(h_mt) ? std::nan("") : std::max(h_tm, h_mt);
   std::printf("{\"truth\":%s,\"points\":%zu,\"triangles\":%zu,\"complete\":%s,\"missed\":%zu,"
-              "\"continue\":%s,\"hausdorff\":%s,\"mean\":%s,\"hausdorff_truth_to_mesh\":%s,"
+              "\"missed_at_c0\":%zu,\"c_used\":%s,\"continue\":%s,\"hausdorff\":%s,\"mean\":%s,"
+              "\"hausdorff_truth_to_mesh\":%s,"
               "\"hausdorff_mesh_to_truth\":%s,\"mean_truth_to_mesh\":%s,"
               "\"mean_mesh_to_truth\":%s,\"removed_continuation\":%zu}\n",
               jsonString(truth_path).c_str(),
@@ -672,6 +690,8 @@ runDistance(int argc, char** argv)
               result.triangles.size(),
               result.complete() ? "true" : "false",
               result.inside.size(),
+              missed_at_c0,
+              jsonNumber(result.gamma_c).c_str(),
               jsonNumber(threshold).c_str(),
               jsonNumber(hausdorff).c_str(),
               jsonNumber(0.5 * (m_tm + m_mt)).c_str(),

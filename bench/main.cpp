@@ -74,9 +74,13 @@ const char* const kUsage =
     "      clustered a few dense Gaussian clusters in [0,1]^3\n"
     "      twospheres two unit spheres joined by a thin neck (non-convex)\n"
     "  pcl_gamma_bench reconstruct FILE.xyz [--repeat N] [--out MESH.ply]\n"
-    "      Delaunay + constriction; one JSON line: points, triangles, complete,\n"
-    "      missed, seconds per stage (medians), rss_bytes_per_point.\n"
+    "                                       [--no-augment] [--step S]\n"
+    "      Delaunay + constriction + (where it locks) the gamma(c) augmentation\n"
+    "      with c = -S, -2S, ... (default S = 0.1); one JSON line: points,\n"
+    "      triangles, complete, missed, missed_at_c0, c_used, cells_removed_gamma,\n"
+    "      seconds per stage (medians), rss_bytes_per_point.\n"
     "  pcl_gamma_bench distance TRUTH.off|.obj POINTS.xyz [--continue T] [--samples K]\n"
+    "                                  [--no-augment] [--step S]\n"
     "      Reconstruct POINTS (continuation threshold T, default off) and print the\n"
     "      sampled Hausdorff and mean distances to the mesh TRUTH as one JSON line.\n";
 

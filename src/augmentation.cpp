@@ -329,14 +329,16 @@ Augmenter::removable(const Candidate& k, double c)
     ++n_rej_vertex_;
     return false;
   }
-  for (int i = 0; i < n_fresh; ++i)
-    if (!embedded(fresh[i])) {
-      ++n_rej_embed_;
-      return false;
-    }
+  // The graph test first: it refuses most candidates and its answers are
+  // cached per triangle.
   for (int i = 0; i < n_fresh; ++i)
     if (!graph_->contains(fresh[i][0], fresh[i][1], fresh[i][2], c)) {
       ++n_rej_graph_;
+      return false;
+    }
+  for (int i = 0; i < n_fresh; ++i)
+    if (!embedded(fresh[i])) {
+      ++n_rej_embed_;
       return false;
     }
   return true;

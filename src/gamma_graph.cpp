@@ -106,7 +106,7 @@ GammaGraph::lensIsEmpty(std::uint32_t u, std::uint32_t v, std::uint32_t w, doubl
                                   (c[0] - b[0]) * (c[0] - b[0]) + (c[1] - b[1]) * (c[1] - b[1]) +
                                       (c[2] - b[2]) * (c[2] - b[2]))));
   const double nlen = std::sqrt(nn);
-  double m[3], reach = HUGE_VAL;
+  double m[3], reach = HUGE_VAL, half_thickness = HUGE_VAL;
   if (nlen > 1e-12 * lmax * lmax && std::isfinite(nn) && std::isfinite(lmax * lmax * lmax)) {
     // m - a = (l1 (e2 x n) + l2 (n x e1)) / (2 |n|^2)
     double s[3];
@@ -124,6 +124,12 @@ GammaGraph::lensIsEmpty(std::uint32_t u, std::uint32_t v, std::uint32_t w, doubl
     const double slack = 1e-9 * (l3 / nlen + (l3 / nlen) * (lmax * lmax / nlen)) +
                          1e-12 * (std::fabs(a[0]) + std::fabs(a[1]) + std::fabs(a[2]));
     reach = std::sqrt(r2) + slack;
+    // The lens is also within its thickness of the plane: R - h = r^2 / (R + h)
+    // with R = r / (1 - |c|), h = sqrt(R^2 - r^2) (no cancellation near c = -1).
+    const double r = std::sqrt(r2);
+    const double big_r = r / (1.0 + std::max(gamma_c, -1.0)); // inf at c = -1
+    const double h = std::sqrt(std::max(big_r * big_r - r2, 0.0));
+    half_thickness = r2 / (big_r + h) * (1.0 + 1e-9) + 1e-9 * r + slack;
   }
   if (!std::isfinite(reach))
     reach = HUGE_VAL;
@@ -143,6 +149,10 @@ GammaGraph::lensIsEmpty(std::uint32_t u, std::uint32_t v, std::uint32_t w, doubl
                         (y[2] - m[2]) * (y[2] - m[2]);
       if (d2 > reach2)
         return; // outside the diametral ball, so outside the lens
+      const double off =
+          ((y[0] - m[0]) * n[0] + (y[1] - m[1]) * n[1] + (y[2] - m[2]) * n[2]) / nlen;
+      if (std::fabs(off) > half_thickness)
+        return; // too far from the plane for the lens
     }
     ++lens_tests;
     if (predicates::inLens(a, b, c, dt_.point(x), gamma_c))

@@ -180,8 +180,16 @@ meetOnlyInSharedFaceCoords(const double* const s[3],
     return vertexSharingMeetProperly(
         s[si], s[(si + 1) % 3], s[(si + 2) % 3], t[(ti + 1) % 3], t[(ti + 2) % 3]);
   }
-  // Disjoint vertex sets: two triangles meet exactly when an edge of one meets
-  // the other (in a plane or across).
+  // Disjoint vertex sets. One strictly on one side of the other's plane: apart.
+  for (int pass = 0; pass < 2; ++pass) {
+    const double* const* x = pass == 0 ? s : t;
+    const double* const* y = pass == 0 ? t : s;
+    const int o0 = orient3d(x[0], x[1], x[2], y[0]);
+    if (o0 != 0 && orient3d(x[0], x[1], x[2], y[1]) == o0 && orient3d(x[0], x[1], x[2], y[2]) == o0)
+      return true;
+  }
+  // Otherwise they meet exactly when an edge of one meets the other (in a
+  // plane or across).
   for (int i = 0; i < 3; ++i) {
     if (segmentMeetsTriangle(s[i], s[(i + 1) % 3], t[0], t[1], t[2]) ||
         segmentMeetsTriangle(t[i], t[(i + 1) % 3], s[0], s[1], s[2]))

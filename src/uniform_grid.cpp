@@ -12,25 +12,30 @@ namespace detail
 void
 GridGeometry::init(const double lo[3], const double hi[3], std::size_t target_cells)
 {
-  double ext[3], vol = 1.0, maxext = 0.0;
+  double ext[3], maxext = 0.0;
   for (int k = 0; k < 3; ++k) {
     lo_[k] = lo[k];
     ext[k] = hi[k] - lo[k];
     maxext = std::max(maxext, ext[k]);
   }
-  if (!(maxext > 0.0) || !std::isfinite(maxext)) {
-    inv_size_ = 1.0;
-    dim_[0] = dim_[1] = dim_[2] = 1;
+  inv_size_ = 1.0;
+  dim_[0] = dim_[1] = dim_[2] = 1;
+  if (!(maxext > 0.0) || !std::isfinite(maxext))
     return;
-  }
-  // Flat extents count as a tenth of the largest so that a planar set still
-  // gets a sensible cell size.
+  // Relative extents, so that nothing over- or underflows at any scale; flat
+  // extents count as a tenth of the largest so that a planar set still gets
+  // a sensible cell size.
+  double rel_volume = 1.0;
   for (int k = 0; k < 3; ++k)
-    vol *= std::max(ext[k], maxext * 0.1);
-  const double size = std::cbrt(vol / double(std::max<std::size_t>(target_cells, 1)));
-  inv_size_ = 1.0 / size;
+    rel_volume *= std::max(ext[k] / maxext, 0.1);
+  const double size =
+      maxext * std::cbrt(rel_volume / double(std::max<std::size_t>(target_cells, 1)));
+  const double inv = 1.0 / size;
+  if (!(size > 0.0) || !std::isfinite(inv))
+    return; // a subnormal extent: one cell
+  inv_size_ = inv;
   for (int k = 0; k < 3; ++k)
-    dim_[k] = int(std::min(std::max(std::ceil(ext[k] * inv_size_), 1.0), 2048.0));
+    dim_[k] = int(std::min(std::max(std::ceil(ext[k] / size), 1.0), 2048.0));
 }
 
 void

@@ -31,9 +31,10 @@ public:
   int
   cellCoord(int axis, double x) const
   {
-    double t = std::floor((x - lo_[axis]) * inv_size_);
-    t = std::min(std::max(t, 0.0), double(dim_[axis] - 1));
-    return int(t);
+    const double t = std::floor((x - lo_[axis]) * inv_size_);
+    if (!(t > 0.0)) // also NaN
+      return 0;
+    return t < double(dim_[axis] - 1) ? int(t) : dim_[axis] - 1;
   }
   std::size_t
   index(int i, int j, int k) const
