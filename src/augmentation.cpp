@@ -257,8 +257,13 @@ Augmenter::noVertexIn(const std::uint32_t cell[4]) const
   }
   bool empty = true;
   points_.forEachInBox(lo, hi, [&](std::uint32_t x) {
-    if (empty && x != cell[0] && x != cell[1] && x != cell[2] && x != cell[3] &&
-        detail::inClosedTetrahedron(p(cell[0]), p(cell[1]), p(cell[2]), p(cell[3]), p(x)))
+    if (!empty || x == cell[0] || x == cell[1] || x == cell[2] || x == cell[3])
+      return;
+    const double* q = p(x);
+    if (q[0] < lo[0] || q[0] > hi[0] || q[1] < lo[1] || q[1] > hi[1] || q[2] < lo[2] ||
+        q[2] > hi[2])
+      return; // outside the box, so outside the tetrahedron
+    if (detail::inClosedTetrahedron(p(cell[0]), p(cell[1]), p(cell[2]), p(cell[3]), q))
       empty = false;
   });
   return empty;
@@ -325,17 +330,18 @@ Augmenter::removable(const Candidate& k, double c)
   }
   const std::uint32_t cell[4] = {a, b, f, d};
   ++n_pop_;
-  if (!noVertexIn(cell)) {
-    ++n_rej_vertex_;
-    return false;
-  }
-  // The graph test first: it refuses most candidates and its answers are
+  // The graph test first: it refuses most candidates (a vertex inside the
+  // cell is usually in the lens of one of its faces too) and its answers are
   // cached per triangle.
   for (int i = 0; i < n_fresh; ++i)
     if (!graph_->contains(fresh[i][0], fresh[i][1], fresh[i][2], c)) {
       ++n_rej_graph_;
       return false;
     }
+  if (!noVertexIn(cell)) {
+    ++n_rej_vertex_;
+    return false;
+  }
   for (int i = 0; i < n_fresh; ++i)
     if (!embedded(fresh[i])) {
       ++n_rej_embed_;
