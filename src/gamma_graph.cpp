@@ -84,59 +84,70 @@ GammaGraph::lensIsEmpty(std::uint32_t u, std::uint32_t v, std::uint32_t w, doubl
   const double* a = dt_.point(u);
   const double* b = dt_.point(v);
   const double* c = dt_.point(w);
-  // Every point of the lens is within the closed diametral ball B(m, r).
-  // m and r are computed in floating point; "slack" bounds their error
-  // generously (the rounding of the circumcentre grows like l^3 / |n| and
-  // l^5 / |n|^2 for edge length l and normal n = (b-a) x (c-a)), so a point
-  // farther than r + slack from m is certainly outside the lens. When |n| is
-  // not clearly above its own rounding error, search everywhere.
-  double e1[3], e2[3];
+  // Every point of the lens is within the closed diametral ball B(m, r), and
+  // within R - h of the plane. m and r are computed in floating point, in
+  // units of the largest coordinate difference M (so that nothing under- or
+  // overflows at any scale) and relative to a; "slack" bounds their rounding
+  // error generously (the circumcentre's grows like l^3 / |n| and l^5 / |n|^2
+  // for edge length l and normal n), so a point outside these bounds by more
+  // is certainly outside the lens. When |n| is not clearly above its own
+  // rounding error, every point is a candidate.
+  double e[3][3], big_m = 0.0;
   for (int k = 0; k < 3; ++k) {
-    e1[k] = b[k] - a[k];
-    e2[k] = c[k] - a[k];
+    e[0][k] = b[k] - a[k];
+    e[1][k] = c[k] - a[k];
+    e[2][k] = c[k] - b[k];
+    for (int i = 0; i < 3; ++i)
+      big_m = std::max(big_m, std::fabs(e[i][k]));
   }
-  const double n[3] = {
-      e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
-  const double l1 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2];
-  const double l2 = e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2];
-  const double nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
-  const double lmax =
-      std::sqrt(std::max(l1,
-                         std::max(l2,
-                                  (c[0] - b[0]) * (c[0] - b[0]) + (c[1] - b[1]) * (c[1] - b[1]) +
-                                      (c[2] - b[2]) * (c[2] - b[2]))));
-  const double nlen = std::sqrt(nn);
-  double m[3], reach = HUGE_VAL, half_thickness = HUGE_VAL;
-  if (nlen > 1e-12 * lmax * lmax && std::isfinite(nn) && std::isfinite(lmax * lmax * lmax)) {
-    // m - a = (l1 (e2 x n) + l2 (n x e1)) / (2 |n|^2)
-    double s[3];
+  double f1[3], f2[3], n[3], m[3] = {0, 0, 0};
+  double reach = HUGE_VAL, half_thickness = HUGE_VAL, nlen = 0.0;
+  if (big_m > 1e-290 && std::isfinite(big_m)) {
     for (int k = 0; k < 3; ++k) {
-      const int i = (k + 1) % 3, j = (k + 2) % 3;
-      s[k] = l1 * (e2[i] * n[j] - e2[j] * n[i]) + l2 * (n[i] * e1[j] - n[j] * e1[i]);
+      f1[k] = e[0][k] / big_m;
+      f2[k] = e[1][k] / big_m;
     }
-    double r2 = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      const double d = s[k] / (2.0 * nn);
-      m[k] = a[k] + d;
-      r2 += d * d;
+    n[0] = f1[1] * f2[2] - f1[2] * f2[1];
+    n[1] = f1[2] * f2[0] - f1[0] * f2[2];
+    n[2] = f1[0] * f2[1] - f1[1] * f2[0];
+    const double l1 = f1[0] * f1[0] + f1[1] * f1[1] + f1[2] * f1[2];
+    const double l2 = f2[0] * f2[0] + f2[1] * f2[1] + f2[2] * f2[2];
+    const double l3 = (f2[0] - f1[0]) * (f2[0] - f1[0]) + (f2[1] - f1[1]) * (f2[1] - f1[1]) +
+                      (f2[2] - f1[2]) * (f2[2] - f1[2]);
+    const double lmax = std::sqrt(std::max(l1, std::max(l2, l3)));
+    const double nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+    nlen = std::sqrt(nn);
+    if (nlen > 1e-12 * lmax * lmax) {
+      // m - a = (l1 (f2 x n) + l2 (n x f1)) / (2 |n|^2), in units of M
+      double r2 = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        const int i = (k + 1) % 3, j = (k + 2) % 3;
+        m[k] =
+            (l1 * (f2[i] * n[j] - f2[j] * n[i]) + l2 * (n[i] * f1[j] - n[j] * f1[i])) / (2.0 * nn);
+        r2 += m[k] * m[k];
+      }
+      const double r = std::sqrt(r2);
+      const double l3n = lmax * lmax * lmax / nlen;
+      const double slack = 1e-9 * (l3n + l3n * (lmax * lmax / nlen) + r);
+      reach = r + slack;
+      // R - h = r^2 / (R + h) with R = r / (1 - |c|), h = sqrt(R^2 - r^2): no
+      // cancellation near c = -1.
+      const double big_r = r / (1.0 + std::max(gamma_c, -1.0)); // inf at c = -1
+      const double h = std::sqrt(std::max(big_r * big_r - r2, 0.0));
+      half_thickness = r2 / (big_r + h) * (1.0 + 1e-9) + slack;
     }
-    const double l3 = lmax * lmax * lmax;
-    const double slack = 1e-9 * (l3 / nlen + (l3 / nlen) * (lmax * lmax / nlen)) +
-                         1e-12 * (std::fabs(a[0]) + std::fabs(a[1]) + std::fabs(a[2]));
-    reach = std::sqrt(r2) + slack;
-    // The lens is also within its thickness of the plane: R - h = r^2 / (R + h)
-    // with R = r / (1 - |c|), h = sqrt(R^2 - r^2) (no cancellation near c = -1).
-    const double r = std::sqrt(r2);
-    const double big_r = r / (1.0 + std::max(gamma_c, -1.0)); // inf at c = -1
-    const double h = std::sqrt(std::max(big_r * big_r - r2, 0.0));
-    half_thickness = r2 / (big_r + h) * (1.0 + 1e-9) + 1e-9 * r + slack;
   }
-  if (!std::isfinite(reach))
-    reach = HUGE_VAL;
   double lo[3], hi[3];
   for (int k = 0; k < 3; ++k) {
-    lo[k] = reach == HUGE_VAL ? -HUGE_VAL : m[k] - reach;
-    hi[k] = reach == HUGE_VAL ? HUGE_VAL : m[k] + reach;
+    if (reach == HUGE_VAL) {
+      lo[k] = -HUGE_VAL;
+      hi[k] = HUGE_VAL;
+      continue;
+    }
+    const double centre = a[k] + big_m * m[k];
+    const double half = big_m * reach + 1e-15 * (std::fabs(a[k]) + std::fabs(centre));
+    lo[k] = centre - half;
+    hi[k] = centre + half;
   }
   const double reach2 = reach * reach;
   bool empty = true;
@@ -145,13 +156,12 @@ GammaGraph::lensIsEmpty(std::uint32_t u, std::uint32_t v, std::uint32_t w, doubl
       return;
     if (reach != HUGE_VAL) {
       const double* y = dt_.point(x);
-      const double d2 = (y[0] - m[0]) * (y[0] - m[0]) + (y[1] - m[1]) * (y[1] - m[1]) +
-                        (y[2] - m[2]) * (y[2] - m[2]);
-      if (d2 > reach2)
+      double d[3];
+      for (int k = 0; k < 3; ++k)
+        d[k] = (y[k] - a[k]) / big_m - m[k];
+      if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] > reach2)
         return; // outside the diametral ball, so outside the lens
-      const double off =
-          ((y[0] - m[0]) * n[0] + (y[1] - m[1]) * n[1] + (y[2] - m[2]) * n[2]) / nlen;
-      if (std::fabs(off) > half_thickness)
+      if (std::fabs(d[0] * n[0] + d[1] * n[1] + d[2] * n[2]) / nlen > half_thickness)
         return; // too far from the plane for the lens
     }
     ++lens_tests;

@@ -81,6 +81,17 @@ TriangleGrid::storeBox(std::uint32_t id, const Triangle& t)
   boxOf(t, &box_lo_[3 * std::size_t(id)], &box_hi_[3 * std::size_t(id)]);
 }
 
+std::size_t
+TriangleGrid::levelOf(std::uint32_t id) const
+{
+  const double* l = &box_lo_[3 * std::size_t(id)];
+  const double* h = &box_hi_[3 * std::size_t(id)];
+  for (std::size_t k = 0; k + 1 < levels_.size(); ++k)
+    if (levels_[k].grid.countCells(l, h) <= kMaxCellsPerTriangle)
+      return k;
+  return levels_.size() - 1; // the coarsest level, whatever it takes
+}
+
 void
 TriangleGrid::build(const double* xyz,
                     const double lo[3],
@@ -88,31 +99,40 @@ TriangleGrid::build(const double* xyz,
                     const std::vector<Triangle>& triangles)
 {
   xyz_ = xyz;
-  grid_.init(lo, hi, std::max<std::size_t>(triangles.size() / 2, 1));
+  levels_.clear();
+  for (std::size_t cells = std::max<std::size_t>(triangles.size() / 2, 1);; cells /= 8) {
+    levels_.emplace_back();
+    levels_.back().grid.init(lo, hi, std::max<std::size_t>(cells, 1));
+    if (levels_.back().grid.numCells() <= 1 || cells <= 1)
+      break;
+  }
   box_lo_.resize(3 * triangles.size());
   box_hi_.resize(3 * triangles.size());
-  start_.assign(grid_.numCells() + 1, 0);
+  std::vector<std::uint8_t> level_of(triangles.size());
+  for (Level& level : levels_)
+    level.start.assign(level.grid.numCells() + 1, 0);
   for (std::uint32_t t = 0; t < triangles.size(); ++t) {
     storeBox(t, triangles[t]);
-    const double* l = &box_lo_[3 * std::size_t(t)];
-    const double* h = &box_hi_[3 * std::size_t(t)];
-    if (grid_.countCells(l, h) > kBigCells)
-      big_.push_back(t);
-    else
-      grid_.forEachCell(l, h, [&](std::size_t cell) { ++start_[cell + 1]; });
+    level_of[t] = std::uint8_t(levelOf(t));
+    Level& level = levels_[level_of[t]];
+    level.grid.forEachCell(&box_lo_[3 * std::size_t(t)],
+                           &box_hi_[3 * std::size_t(t)],
+                           [&](std::size_t cell) { ++level.start[cell + 1]; });
   }
-  for (std::size_t i = 1; i < start_.size(); ++i)
-    start_[i] += start_[i - 1];
-  ids_.resize(start_.back());
-  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-  for (std::uint32_t t = 0, b = 0; t < triangles.size(); ++t) {
-    if (b < big_.size() && big_[b] == t) {
-      ++b;
-      continue;
-    }
-    grid_.forEachCell(&box_lo_[3 * std::size_t(t)],
-                      &box_hi_[3 * std::size_t(t)],
-                      [&](std::size_t cell) { ids_[fill[cell]++] = t; });
+  std::vector<std::vector<std::uint32_t>> fill(levels_.size());
+  for (std::size_t k = 0; k < levels_.size(); ++k) {
+    Level& level = levels_[k];
+    for (std::size_t i = 1; i < level.start.size(); ++i)
+      level.start[i] += level.start[i - 1];
+    level.ids.resize(level.start.back());
+    fill[k].assign(level.start.begin(), level.start.end() - 1);
+  }
+  for (std::uint32_t t = 0; t < triangles.size(); ++t) {
+    Level& level = levels_[level_of[t]];
+    std::vector<std::uint32_t>& f = fill[level_of[t]];
+    level.grid.forEachCell(&box_lo_[3 * std::size_t(t)],
+                           &box_hi_[3 * std::size_t(t)],
+                           [&](std::size_t cell) { level.ids[f[cell]++] = t; });
   }
 }
 
@@ -120,12 +140,10 @@ void
 TriangleGrid::add(std::uint32_t id, const Triangle& t)
 {
   storeBox(id, t);
-  const double* l = &box_lo_[3 * std::size_t(id)];
-  const double* h = &box_hi_[3 * std::size_t(id)];
-  if (grid_.countCells(l, h) > kBigCells)
-    big_.push_back(id);
-  else
-    grid_.forEachCell(l, h, [&](std::size_t cell) { added_[cell].push_back(id); });
+  Level& level = levels_[levelOf(id)];
+  level.grid.forEachCell(&box_lo_[3 * std::size_t(id)],
+                         &box_hi_[3 * std::size_t(id)],
+                         [&](std::size_t cell) { level.added[cell].push_back(id); });
 }
 
 } // namespace detail

@@ -133,10 +133,12 @@ private:
   std::vector<std::uint32_t> start_, ids_;
 };
 
-/** Triangles bucketed by the grid cells their bounding boxes meet; triangles
- * spanning very many cells are kept in one list checked by every query.
- * Triangles can be added after the build; removed ones are filtered by the
- * caller (ids are never reused). */
+/** Triangles bucketed by the grid cells their bounding boxes meet, on a
+ * stack of grids whose cells double in size from one level to the next: each
+ * triangle goes to the finest level where its box meets few cells, so that
+ * the long triangles a locked hull has do not flood the fine cells. Triangles
+ * can be added after the build; removed ones are filtered by the caller (ids
+ * are never reused). */
 class TriangleGrid
 {
 public:
@@ -165,20 +167,26 @@ public:
       if (boxesMeet(t, qlo, qhi))
         f(t);
     };
-    grid_.forEachCell(qlo, qhi, [&](std::size_t cell) {
-      for (std::uint32_t i = start_[cell]; i < start_[cell + 1]; ++i)
-        visit(ids_[i]);
-      const auto it = added_.find(cell);
-      if (it != added_.end())
-        for (const std::uint32_t t : it->second)
-          visit(t);
-    });
-    for (const std::uint32_t t : big_)
-      visit(t);
+    for (const Level& level : levels_)
+      level.grid.forEachCell(qlo, qhi, [&](std::size_t cell) {
+        for (std::uint32_t i = level.start[cell]; i < level.start[cell + 1]; ++i)
+          visit(level.ids[i]);
+        const auto it = level.added.find(cell);
+        if (it != level.added.end())
+          for (const std::uint32_t t : it->second)
+            visit(t);
+      });
   }
 
 private:
-  static constexpr std::size_t kBigCells = 64;
+  static constexpr std::size_t kMaxCellsPerTriangle = 64;
+
+  struct Level
+  {
+    GridGeometry grid;
+    std::vector<std::uint32_t> start, ids;
+    std::unordered_map<std::size_t, std::vector<std::uint32_t>> added;
+  };
 
   void
   boxOf(const Triangle& t, double lo[3], double hi[3]) const;
@@ -192,11 +200,12 @@ private:
   }
   void
   storeBox(std::uint32_t id, const Triangle& t);
+  /** The finest level where triangle \a id's box meets few cells. */
+  std::size_t
+  levelOf(std::uint32_t id) const;
 
   const double* xyz_ = nullptr;
-  GridGeometry grid_;
-  std::vector<std::uint32_t> start_, ids_, big_;
-  std::unordered_map<std::size_t, std::vector<std::uint32_t>> added_;
+  std::vector<Level> levels_;
   std::vector<double> box_lo_, box_hi_;
   std::vector<std::uint32_t> seen_;
   std::uint32_t stamp_ = 0;
