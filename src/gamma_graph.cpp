@@ -150,25 +150,27 @@ GammaGraph::lensIsEmpty(std::uint32_t u, std::uint32_t v, std::uint32_t w, doubl
     hi[k] = centre + half;
   }
   const double reach2 = reach * reach;
-  bool empty = true;
-  grid_.forEachInBox(lo, hi, [&](std::uint32_t x) {
-    if (!empty || x == u || x == v || x == w)
-      return;
+  double centre[3];
+  for (int k = 0; k < 3; ++k)
+    centre[k] = reach == HUGE_VAL ? a[k] : a[k] + big_m * m[k];
+  // A point in the lens ends the search; it is most likely near the centre.
+  const bool found = grid_.anyInBoxNearFirst(lo, hi, centre, [&](std::uint32_t x) {
+    if (x == u || x == v || x == w)
+      return false;
     if (reach != HUGE_VAL) {
       const double* y = dt_.point(x);
       double d[3];
       for (int k = 0; k < 3; ++k)
         d[k] = (y[k] - a[k]) / big_m - m[k];
       if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] > reach2)
-        return; // outside the diametral ball, so outside the lens
+        return false; // outside the diametral ball, so outside the lens
       if (std::fabs(d[0] * n[0] + d[1] * n[1] + d[2] * n[2]) / nlen > half_thickness)
-        return; // too far from the plane for the lens
+        return false; // too far from the plane for the lens
     }
     ++lens_tests;
-    if (predicates::inLens(a, b, c, dt_.point(x), gamma_c))
-      empty = false;
+    return predicates::inLens(a, b, c, dt_.point(x), gamma_c);
   });
-  return empty;
+  return !found;
 }
 
 } // namespace detail

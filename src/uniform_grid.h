@@ -119,6 +119,46 @@ public:
     });
   }
 
+  /** Visit the indexed points in box [qlo, qhi] (and possibly some near it)
+   * cell by cell in rings around the cell of \a centre, until \a stop(point)
+   * returns true; returns whether it did. For searches that end at the
+   * first hit, which is most likely near the centre. */
+  template <class Stop>
+  bool
+  anyInBoxNearFirst(const double qlo[3],
+                    const double qhi[3],
+                    const double centre[3],
+                    Stop stop) const
+  {
+    int a[3], b[3], c[3];
+    for (int k = 0; k < 3; ++k) {
+      a[k] = grid_.cellCoord(k, qlo[k]);
+      b[k] = grid_.cellCoord(k, qhi[k]);
+      c[k] = std::min(std::max(grid_.cellCoord(k, centre[k]), a[k]), b[k]);
+    }
+    const int rings =
+        std::max({c[0] - a[0], b[0] - c[0], c[1] - a[1], b[1] - c[1], c[2] - a[2], b[2] - c[2]});
+    auto cell = [&](int i, int j, int k) {
+      if (i < a[0] || i > b[0] || j < a[1] || j > b[1] || k < a[2] || k > b[2])
+        return false;
+      const std::size_t id = grid_.index(i, j, k);
+      for (std::uint32_t n = start_[id]; n < start_[id + 1]; ++n)
+        if (stop(ids_[n]))
+          return true;
+      return false;
+    };
+    for (int r = 0; r <= rings; ++r)
+      for (int dk = -r; dk <= r; ++dk)
+        for (int dj = -r; dj <= r; ++dj) {
+          // On the ring's outer faces every i; inside it only the two ends.
+          const bool face = dk == -r || dk == r || dj == -r || dj == r;
+          for (int di = -r; di <= r; di += (face || r == 0) ? 1 : 2 * r)
+            if (cell(c[0] + di, c[1] + dj, c[2] + dk))
+              return true;
+        }
+    return false;
+  }
+
   /** Visit the indexed points in one cell. */
   template <class F>
   void
