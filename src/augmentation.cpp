@@ -17,8 +17,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <queue>
 #include <unordered_map>
@@ -39,8 +37,9 @@ struct Candidate
   double key;
   std::array<std::uint32_t, 4> cell; // sorted vertex ids: the tie-break (DESIGN §1.2)
   std::uint32_t face;
-  std::uint32_t apex; // one hull face: the vertex inside; two: Surface::kNone
-  int edge;           // two hull faces: the shared edge of face
+  std::uint32_t apex;  // one hull face: the vertex inside; two: Surface::kNone
+  int edge;            // two hull faces: the shared edge of face...
+  std::uint32_t other; // ... and the face across it
 
   bool
   operator>(const Candidate& o) const
@@ -112,14 +111,12 @@ private:
   std::vector<char> inside_; // per point: a vertex left inside
   std::size_t inside_count_ = 0, vertices_ = 0;
   std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>> heap_;
-  /** Candidates offered at the current c (face << 32 | apex, or face << 2 |
-   * edge with the top bit set); a refused one stays refused at this c. */
-  std::unordered_set<std::uint64_t> offered_;
+  /** Candidates offered at the current c (face << 32 | apex, and face << 32
+   * | other face); a refused one stays refused at this c. */
+  std::unordered_set<std::uint64_t> offered_one_, offered_two_;
   /** Per vertex on the hull: the vertices inside that it is near. */
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> near_;
   std::size_t one_face_ = 0, two_face_ = 0;
-  std::size_t n_offer_ = 0, n_pop_ = 0, n_rej_vertex_ = 0, n_rej_graph_ = 0, n_rej_embed_ = 0,
-              n_rounds_ = 0;
 };
 
 void
@@ -167,7 +164,7 @@ Augmenter::nearestOnSurface(std::uint32_t w, std::vector<std::uint32_t>& out) co
 void
 Augmenter::offerOneFace(std::uint32_t face, std::uint32_t w)
 {
-  if (!inside_[w] || !offered_.insert(std::uint64_t(face) << 32 | w).second)
+  if (!inside_[w] || !offered_one_.insert(std::uint64_t(face) << 32 | w).second)
     return;
   const Surface::Triangle& t = surface_.triangle(face);
   if (predicates::orient3d(p(t[0]), p(t[1]), p(t[2]), p(w)) >= 0)
@@ -179,7 +176,7 @@ Augmenter::offerOneFace(std::uint32_t face, std::uint32_t w)
   k.face = face;
   k.apex = w;
   k.edge = -1;
-  ++n_offer_;
+  k.other = Surface::kNone;
   heap_.push(k);
 }
 
@@ -187,10 +184,8 @@ double
 Augmenter::twoFaceKey(std::uint32_t face, int edge) const
 {
   const Surface::Triangle& t = surface_.triangle(face);
-  const std::uint32_t g = surface_.neighbor(face, edge);
-  const Surface::Triangle& s = surface_.triangle(g);
   const std::uint32_t a = t[edge], b = t[(edge + 1) % 3], c = t[(edge + 2) % 3];
-  const std::uint32_t d = s[0] != a && s[0] != b ? s[0] : s[1] != a && s[1] != b ? s[1] : s[2];
+  const std::uint32_t d = surface_.apexAcross(face, edge);
   return gammaIndicator(p(a), p(b), p(c), p(d)) + gammaIndicator(p(b), p(a), p(d), p(c));
 }
 
@@ -206,12 +201,11 @@ Augmenter::offerTwoFace(std::uint32_t face, int edge)
     offerTwoFace(g, ge);
     return;
   }
-  if (!offered_.insert(std::uint64_t(1) << 63 | std::uint64_t(face) << 2 | unsigned(edge)).second)
+  if (!offered_two_.insert(std::uint64_t(face) << 32 | g).second)
     return;
   const Surface::Triangle& t = surface_.triangle(face);
-  const Surface::Triangle& s = surface_.triangle(g);
   const std::uint32_t a = t[edge], b = t[(edge + 1) % 3], c = t[(edge + 2) % 3];
-  const std::uint32_t d = s[0] != a && s[0] != b ? s[0] : s[1] != a && s[1] != b ? s[1] : s[2];
+  const std::uint32_t d = surface_.apexAcross(face, edge);
   if (c == d || predicates::orient3d(p(a), p(b), p(c), p(d)) >= 0)
     return; // not a tetrahedron inside the face: a reflex or flat edge
   Candidate k;
@@ -221,7 +215,7 @@ Augmenter::offerTwoFace(std::uint32_t face, int edge)
   k.face = face;
   k.apex = Surface::kNone;
   k.edge = edge;
-  ++n_offer_;
+  k.other = g;
   heap_.push(k);
 }
 
@@ -310,18 +304,17 @@ Augmenter::removable(const Candidate& k, double c)
     n_fresh = 3;
   }
   else {
-    const std::uint32_t g = surface_.neighbor(k.face, k.edge);
-    if (!surface_.alive(g))
+    // The face across the edge is the one offered (not one made since).
+    if (surface_.neighbor(k.face, k.edge) != k.other)
       return false;
     a = t[k.edge];
     b = t[(k.edge + 1) % 3];
     f = t[(k.edge + 2) % 3];
-    const Surface::Triangle& s = surface_.triangle(g);
-    d = s[0] != a && s[0] != b ? s[0] : s[1] != a && s[1] != b ? s[1] : s[2];
+    d = surface_.apexAcross(k.face, k.edge);
     // Two hull faces: only if the opposite edge is not on the hull (§1.3).
     // This can change, so the candidate may be offered again.
     if (surface_.hasEdge(f, d)) {
-      offered_.erase(std::uint64_t(1) << 63 | std::uint64_t(k.face) << 2 | unsigned(k.edge));
+      offered_two_.erase(std::uint64_t(k.face) << 32 | k.other);
       return false;
     }
     fresh[0] = {b, f, d};
@@ -329,24 +322,17 @@ Augmenter::removable(const Candidate& k, double c)
     n_fresh = 2;
   }
   const std::uint32_t cell[4] = {a, b, f, d};
-  ++n_pop_;
   // The graph test first: it refuses most candidates (a vertex inside the
   // cell is usually in the lens of one of its faces too) and its answers are
   // cached per triangle.
   for (int i = 0; i < n_fresh; ++i)
-    if (!graph_->contains(fresh[i][0], fresh[i][1], fresh[i][2], c)) {
-      ++n_rej_graph_;
+    if (!graph_->contains(fresh[i][0], fresh[i][1], fresh[i][2], c))
       return false;
-    }
-  if (!noVertexIn(cell)) {
-    ++n_rej_vertex_;
+  if (!noVertexIn(cell))
     return false;
-  }
   for (int i = 0; i < n_fresh; ++i)
-    if (!embedded(fresh[i])) {
-      ++n_rej_embed_;
+    if (!embedded(fresh[i]))
       return false;
-    }
   return true;
 }
 
@@ -457,26 +443,10 @@ Augmenter::run(const ConstrictionResult& locked)
   bool cancelled = false;
   for (int i = 1; inside_count_ > 0; ++i) {
     result.gamma_c = c;
-    offered_.clear();
+    offered_one_.clear();
+    offered_two_.clear();
     while (inside_count_ > 0 && round(c, result, cancelled)) {
-      ++n_rounds_;
     }
-    if (std::getenv("PCL_GAMMA_TRACE"))
-      std::fprintf(stderr,
-                   "c %.2f: inside %zu rounds %zu offered %zu popped %zu rejected vertex %zu "
-                   "embed %zu graph %zu removed %zu+%zu lens queries %zu tests %zu\n",
-                   c,
-                   inside_count_,
-                   n_rounds_,
-                   n_offer_,
-                   n_pop_,
-                   n_rej_vertex_,
-                   n_rej_embed_,
-                   n_rej_graph_,
-                   one_face_,
-                   two_face_,
-                   graph_->lens_queries,
-                   graph_->lens_tests);
     if (cancelled)
       return result;
     if (inside_count_ == 0 || c <= -1.0 || !(options_.step > 0.0))

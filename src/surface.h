@@ -82,6 +82,16 @@ public:
     while (t != start);
   }
 
+  /** The vertex of the triangle across edge \a e of \a t that is not on that
+   * edge. */
+  std::uint32_t
+  apexAcross(std::uint32_t t, int e) const
+  {
+    const Triangle& s = tri_[nbr_[t][e]];
+    const std::uint32_t a = tri_[t][e], b = tri_[t][(e + 1) % 3];
+    return s[0] != a && s[0] != b ? s[0] : s[1] != a && s[1] != b ? s[1] : s[2];
+  }
+
   /** Is uv an edge of the surface? */
   bool
   hasEdge(std::uint32_t u, std::uint32_t v) const;
