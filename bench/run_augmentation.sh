@@ -35,7 +35,7 @@ with open(sys.argv[1]) as f, open(sys.argv[2], "w") as g:
     for line in f:
         v = line.split()
         if len(v) >= 3 and not line.lstrip().startswith("#"):
-            g.write(" ".join("%.9g" % struct.unpack("f", struct.pack("f", float(x)))[0] for x in v[:3]) + "\n")
+            g.write(" ".join(repr(struct.unpack("f", struct.pack("f", float(x)))[0]) for x in v[:3]) + "\n")
 ' "$1" "$2"
 }
 
@@ -79,11 +79,9 @@ done
 
 controls=("$here/test/data/bunny.pcd.xyz")
 for f in "$corpus"/controls/*.xyz; do controls+=("$f"); done
-for kind in bumpy; do
-  out=$outdir/control_sphere_100000.xyz
-  [ -f "$out" ] || "$bench" gen sphere 100000 1 "$out" 2>/dev/null
-  controls+=("$out")
-done
+out=$outdir/control_sphere_100000.xyz
+[ -f "$out" ] || "$bench" gen sphere 100000 1 "$out" 2>/dev/null
+controls+=("$out")
 for f in "${controls[@]}"; do
   echo "{\"control\":\"$(basename "$f")\",\"augmentation\":\"on\"}"
   "$bench" reconstruct "$f" --repeat "$repeat"
