@@ -22,9 +22,11 @@ namespace detail
  * Membership of triangles in γ(c) (DESIGN §1.1), asked for one triangle at
  * a time, so that only the triangles near the carving are ever built: a
  * triangle is in γ(c) when it is a Delaunay triangle or when no point lies
- * in its open lens. The candidates for the lens come from a box query on
- * the point grid that contains the triangle's diametral ball (every lens
- * lies in it); the lens test itself is exact.
+ * in its open lens. The candidates for the lens come from the point grid,
+ * in a box around the triangle's diametral ball (every lens lies in it),
+ * visited in rings from the circumcentre until a point is found in the
+ * lens; floating-point bounds only skip points that are certainly outside,
+ * and the lens test itself is exact.
  */
 class GammaGraph
 {
