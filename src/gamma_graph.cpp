@@ -41,7 +41,7 @@ GammaGraph::contains(std::uint32_t u, std::uint32_t v, std::uint32_t w, double g
     if (!k.lens_empty && gamma_c >= k.lens_c)
       return false;
   }
-  k.lens_empty = lensIsEmpty(u, v, w, gamma_c, k.witness);
+  k.lens_empty = lensIsEmpty(u, v, w, gamma_c);
   k.lens_c = gamma_c;
   return k.lens_empty;
 }
@@ -78,18 +78,12 @@ GammaGraph::isDelaunayTriangle(std::uint32_t u, std::uint32_t v, std::uint32_t w
 }
 
 bool
-GammaGraph::lensIsEmpty(
-    std::uint32_t u, std::uint32_t v, std::uint32_t w, double gamma_c, std::uint32_t& witness)
+GammaGraph::lensIsEmpty(std::uint32_t u, std::uint32_t v, std::uint32_t w, double gamma_c)
 {
   ++lens_queries;
   const double* a = dt_.point(u);
   const double* b = dt_.point(v);
   const double* c = dt_.point(w);
-  if (witness != 0xffffffffu) {
-    ++lens_tests;
-    if (predicates::inLens(a, b, c, dt_.point(witness), gamma_c))
-      return false;
-  }
   // Every point of the lens is within the closed diametral ball B(m, r), and
   // within R - h of the plane. m and r are computed in floating point, in
   // units of the largest coordinate difference M (so that nothing under- or
@@ -174,10 +168,7 @@ GammaGraph::lensIsEmpty(
         return false; // too far from the plane for the lens
     }
     ++lens_tests;
-    if (!predicates::inLens(a, b, c, dt_.point(x), gamma_c))
-      return false;
-    witness = x;
-    return true;
+    return predicates::inLens(a, b, c, dt_.point(x), gamma_c);
   });
   return !found;
 }

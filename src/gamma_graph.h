@@ -45,8 +45,7 @@ private:
   bool
   isDelaunayTriangle(std::uint32_t u, std::uint32_t v, std::uint32_t w);
   bool
-  lensIsEmpty(
-      std::uint32_t u, std::uint32_t v, std::uint32_t w, double gamma_c, std::uint32_t& witness);
+  lensIsEmpty(std::uint32_t u, std::uint32_t v, std::uint32_t w, double gamma_c);
 
   struct Key
   {
@@ -71,9 +70,6 @@ private:
     signed char delaunay = -1; ///< -1: not asked yet
     bool lens_empty = false;
     double lens_c = 2.0; ///< the c lens_empty is for (2: none)
-    /** The last point found in the lens: tried first at the next, smaller c
-     * (the escalation asks again with c lowered a step at a time). */
-    std::uint32_t witness = 0xffffffffu;
   };
 
   const Delaunay3D& dt_;
