@@ -8,6 +8,7 @@
 
 #include "gamma_graph.h"
 #include "hull_check.h"
+#include "signed_volume.h"
 #include "simplex_meet.h"
 #include "surface.h"
 #include "uniform_grid.h"
@@ -249,18 +250,16 @@ Augmenter::noVertexIn(const std::uint32_t cell[4]) const
       hi[k] = std::max(hi[k], p(cell[i])[k]);
     }
   }
-  bool empty = true;
-  points_.forEachInBox(lo, hi, [&](std::uint32_t x) {
-    if (!empty || x == cell[0] || x == cell[1] || x == cell[2] || x == cell[3])
-      return;
+  const double mid[3] = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])};
+  return !points_.anyInBoxNearFirst(lo, hi, mid, [&](std::uint32_t x) {
+    if (x == cell[0] || x == cell[1] || x == cell[2] || x == cell[3])
+      return false;
     const double* q = p(x);
     if (q[0] < lo[0] || q[0] > hi[0] || q[1] < lo[1] || q[1] > hi[1] || q[2] < lo[2] ||
         q[2] > hi[2])
-      return; // outside the box, so outside the tetrahedron
-    if (detail::inClosedTetrahedron(p(cell[0]), p(cell[1]), p(cell[2]), p(cell[3]), q))
-      empty = false;
+      return false; // outside the box, so outside the tetrahedron
+    return detail::inClosedTetrahedron(p(cell[0]), p(cell[1]), p(cell[2]), p(cell[3]), q);
   });
-  return empty;
 }
 
 bool
@@ -339,10 +338,11 @@ Augmenter::removable(const Candidate& k, double c)
 void
 Augmenter::remove(const Candidate& k)
 {
-  std::vector<std::uint32_t> fresh;
+  std::array<std::uint32_t, 3> fresh{};
+  int n_fresh = 0;
   if (k.apex != Surface::kNone) {
-    const std::array<std::uint32_t, 3> n = surface_.carveOneFace(k.face, k.apex);
-    fresh.assign(n.begin(), n.end());
+    fresh = surface_.carveOneFace(k.face, k.apex);
+    n_fresh = 3;
     inside_[k.apex] = 0;
     --inside_count_;
     ++one_face_;
@@ -350,17 +350,18 @@ Augmenter::remove(const Candidate& k)
   else {
     const Surface::Triangle t = surface_.triangle(k.face);
     const std::array<std::uint32_t, 2> n = surface_.carveTwoFace(k.face, k.edge);
-    fresh.assign(n.begin(), n.end());
+    fresh = {n[0], n[1], 0};
+    n_fresh = 2;
     ++two_face_;
     // Edge ab left the hull: two-face cells whose opposite edge it was may
     // be removable now; they lie around a and b.
     for (const std::uint32_t v : {t[k.edge], t[(k.edge + 1) % 3]})
       surface_.forEachAround(v, [&](std::uint32_t s) { offerAround(s); });
   }
-  for (const std::uint32_t s : fresh)
-    triangles_.add(s, surface_.triangle(s));
-  for (const std::uint32_t s : fresh)
-    offerAround(s);
+  for (int i = 0; i < n_fresh; ++i)
+    triangles_.add(fresh[i], surface_.triangle(fresh[i]));
+  for (int i = 0; i < n_fresh; ++i)
+    offerAround(fresh[i]);
 }
 
 bool
@@ -428,13 +429,7 @@ Augmenter::run(const ConstrictionResult& locked)
       ++inside_count_;
     }
   points_.build(dt_.point(0), ids);
-  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-  for (const std::uint32_t v : ids)
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], p(v)[k]);
-      hi[k] = std::max(hi[k], p(v)[k]);
-    }
-  triangles_.build(dt_.point(0), lo, hi, locked.triangles);
+  triangles_.build(dt_.point(0), points_.lower(), points_.upper(), locked.triangles);
   graph_.reset(new detail::GammaGraph(dt_, points_));
 
   // The schedule: c0, c0 - step, ... and -1 last.
@@ -469,15 +464,8 @@ Augmenter::run(const ConstrictionResult& locked)
     result.interior_cells = locked.interior_cells;
   long double six_volume = 0.0L;
   const double* o = p(result.triangles.front()[0]);
-  for (const Surface::Triangle& t : result.triangles) {
-    long double e[3][3];
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        e[i][j] = static_cast<long double>(p(t[i])[j]) - o[j];
-    six_volume += e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
-                  e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
-                  e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
-  }
+  for (const Surface::Triangle& t : result.triangles)
+    six_volume += detail::sixSignedVolume(o, p(t[0]), p(t[1]), p(t[2]));
   result.volume = static_cast<double>(six_volume / 6.0L);
   for (std::uint32_t v = 0; v < inside_.size(); ++v)
     if (inside_[v])
@@ -499,10 +487,8 @@ Augmenter::run(const ConstrictionResult& locked)
 ConstrictionResult
 augment(const Delaunay3D& dt, const ConstrictionResult& locked, const AugmentationOptions& options)
 {
-  if (!dt.status().ok() || locked.status != ConstrictionResult::Status::Locked) {
-    ConstrictionResult copy = locked;
-    return copy;
-  }
+  if (!dt.status().ok() || locked.status != ConstrictionResult::Status::Locked)
+    return locked;
   return Augmenter(dt, options).run(locked);
 }
 

@@ -7,6 +7,7 @@
 // removable hull cells with lazy invalidation.
 
 #include "hull_check.h"
+#include "signed_volume.h"
 
 #include <pcl_gamma/constriction.h>
 #include <pcl_gamma/predicates.h>
@@ -384,7 +385,6 @@ Constrictor::fillResult(ConstrictionResult& result) const
   result.removed_one_face = one_face_;
   result.removed_two_face = two_face_;
   result.removed_continuation = continuation_;
-  // In long double: the cube of coordinates near 1e+-150 leaves double's range.
   long double six_volume = 0.0L;
   for (std::uint32_t c = 0; c < dt_.numCells(); ++c) {
     if (state_[c].removed)
@@ -393,14 +393,8 @@ Constrictor::fillResult(ConstrictionResult& result) const
     for (int i = 0; i < 4; ++i)
       cell[i] = dt_.vertex(c, i);
     result.interior_cells.push_back(cell);
-    const double* a = dt_.point(cell[0]);
-    long double e[3][3];
-    for (int k = 0; k < 3; ++k)
-      for (int j = 0; j < 3; ++j)
-        e[k][j] = static_cast<long double>(dt_.point(cell[k + 1])[j]) - a[j];
-    six_volume += e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
-                  e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
-                  e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+    six_volume += detail::sixSignedVolume(
+        dt_.point(cell[0]), dt_.point(cell[1]), dt_.point(cell[2]), dt_.point(cell[3]));
     hullTrianglesOf(c, result.triangles);
   }
   result.volume = static_cast<double>(six_volume / 6.0L);

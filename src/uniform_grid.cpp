@@ -41,7 +41,12 @@ GridGeometry::init(const double lo[3], const double hi[3], std::size_t target_ce
 void
 PointGrid::build(const double* xyz, const std::vector<std::uint32_t>& ids)
 {
-  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  double* lo = lo_;
+  double* hi = hi_;
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = HUGE_VAL;
+    hi[k] = -HUGE_VAL;
+  }
   for (const std::uint32_t v : ids)
     for (int k = 0; k < 3; ++k) {
       lo[k] = std::min(lo[k], xyz[3 * std::size_t(v) + k]);

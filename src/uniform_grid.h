@@ -107,6 +107,17 @@ public:
   {
     return grid_;
   }
+  /** The bounding box of the indexed points. */
+  const double*
+  lower() const
+  {
+    return lo_;
+  }
+  const double*
+  upper() const
+  {
+    return hi_;
+  }
 
   /** Visit every indexed point in box [qlo, qhi] (and possibly some near it). */
   template <class F>
@@ -170,6 +181,7 @@ public:
 
 private:
   GridGeometry grid_;
+  double lo_[3] = {0, 0, 0}, hi_[3] = {0, 0, 0};
   std::vector<std::uint32_t> start_, ids_;
 };
 

@@ -1284,6 +1284,24 @@ gammaCases()
   return cases;
 }
 
+/** Every face of every finite cell: the Delaunay triangles, sorted ids. */
+std::set<Tri>
+delaunayTriangles(const Delaunay3D& dt)
+{
+  std::set<Tri> dtris;
+  for (std::uint32_t cell = 0; cell < dt.numCells(); ++cell)
+    if (!dt.isInfinite(cell))
+      for (int i = 0; i < 4; ++i) {
+        Tri t;
+        for (int j = 0, m = 0; j < 4; ++j)
+          if (j != i)
+            t[m++] = dt.vertex(cell, j);
+        std::sort(t.begin(), t.end());
+        dtris.insert(t);
+      }
+  return dtris;
+}
+
 TEST(GammaGraph, MatchesBruteForceAndItsCache)
 {
   const double cs[] = {-0.05, -0.1, -0.3, -0.7, -1.0};
@@ -1302,20 +1320,7 @@ TEST(GammaGraph, MatchesBruteForceAndItsCache)
     PointGrid grid;
     grid.build(dt.point(0), reps);
 
-    // Every face of every finite cell is a Delaunay triangle.
-    std::set<Tri> dtris;
-    for (std::uint32_t cell = 0; cell < dt.numCells(); ++cell) {
-      if (dt.isInfinite(cell))
-        continue;
-      for (int i = 0; i < 4; ++i) {
-        Tri t;
-        for (int j = 0, m = 0; j < 4; ++j)
-          if (j != i)
-            t[m++] = dt.vertex(cell, j);
-        std::sort(t.begin(), t.end());
-        dtris.insert(t);
-      }
-    }
+    const std::set<Tri> dtris = delaunayTriangles(dt);
     // The triangles asked about: all Delaunay ones and random others (not
     // co-linear: their lens is undefined).
     std::set<Tri> asked(dtris.begin(), dtris.end());
@@ -1423,20 +1428,6 @@ TEST(GammaGraph, ScaledByPowersOfTwo)
   for (int i = 0; i < 20; ++i)
     xyz.insert(xyz.end(), {u(rng), u(rng), u(rng)});
   const double cs[] = {-0.1, -0.5};
-  const auto delaunayTriangles = [](const Delaunay3D& dt) {
-    std::set<Tri> dtris;
-    for (std::uint32_t cell = 0; cell < dt.numCells(); ++cell)
-      if (!dt.isInfinite(cell))
-        for (int i = 0; i < 4; ++i) {
-          Tri t;
-          for (int j = 0, m = 0; j < 4; ++j)
-            if (j != i)
-              t[m++] = dt.vertex(cell, j);
-          std::sort(t.begin(), t.end());
-          dtris.insert(t);
-        }
-    return dtris;
-  };
   Delaunay3D dt;
   ASSERT_TRUE(dt.build(xyz));
   const std::set<Tri> dtris = delaunayTriangles(dt);
