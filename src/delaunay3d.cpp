@@ -336,8 +336,10 @@ DelaunayBuilder::insert(std::uint32_t p, std::uint32_t located)
       if (j == boundary_[b].i)
         continue;
       const std::size_t key = v == kInf ? local_.size() - 1 : v;
+      // local_ is never cleared, so l may be stale, even >= kLocal: once the
+      // count passes kLocal the hash is used and the count no longer matters.
       const std::uint32_t l = local_[key];
-      if (l >= nverts || local_vertex_[l] != key) {
+      if (l >= nverts || l >= kLocal || local_vertex_[l] != key) {
         if (nverts < kLocal)
           local_vertex_[nverts] = static_cast<std::uint32_t>(key);
         local_[key] = static_cast<std::uint32_t>(nverts++);

@@ -1188,6 +1188,24 @@ TEST(Delaunay3DValid, ParallelPlanes)
   expectWeaklyDelaunay(dt, xyz);
 }
 
+// A range grid on the parabolic cylinder z = 0.2 x + 0.1 y^2: every grid row is
+// collinear and every pair of rows coplanar, so cavities with more than 32
+// boundary vertices come one after another (as in a real range scan, bun000).
+TEST(Delaunay3DValid, RangeGridOnParabolicCylinder)
+{
+  for (int n : {70, 80}) {
+    SCOPED_TRACE("grid " + std::to_string(n));
+    Points xyz;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const double x = double(i) / n - 0.5, y = double(j) / n - 0.5;
+        if (x * x + y * y <= 0.24)
+          addPoint(xyz, x, y, 0.2 * x + 0.1 * y * y);
+      }
+    buildAndCheck(xyz);
+  }
+}
+
 // All integer points on spheres of radius 25, 65 and 325: every point exactly co-spherical.
 TEST(Delaunay3DValid, IntegerSpheres)
 {
