@@ -42,6 +42,7 @@ add_library(pcl_gamma SHARED
   src/delaunay3d.cpp
   src/delaunay3d_queries.cpp
   src/gamma_indicator.cpp
+  src/directed_edges.cpp
   src/hull_check.cpp
   src/constriction.cpp
   src/simplex_meet.cpp

@@ -251,10 +251,9 @@ Augmenter::noVertexIn(const std::uint32_t cell[4]) const
     }
   }
   const double mid[3] = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])};
-  return !points_.anyInBoxNearFirst(lo, hi, mid, [&](std::uint32_t x) {
+  return !points_.anyInBoxNearFirst(lo, hi, mid, [&](std::uint32_t x, const double* q) {
     if (x == cell[0] || x == cell[1] || x == cell[2] || x == cell[3])
       return false;
-    const double* q = p(x);
     if (q[0] < lo[0] || q[0] > hi[0] || q[1] < lo[1] || q[1] > hi[1] || q[2] < lo[2] ||
         q[2] > hi[2])
       return false; // outside the box, so outside the tetrahedron

@@ -4,6 +4,8 @@
  */
 #include "surface.h"
 
+#include "directed_edges.h"
+
 #include <algorithm>
 
 namespace pcl_gamma
@@ -19,33 +21,20 @@ Surface::build(const std::vector<Triangle>& triangles, std::size_t num_points)
   alive_.assign(tri_.size(), 1);
   around_.assign(num_points, kNone);
   alive_count_ = tri_.size();
-  // Directed edges sorted by (from, to): the twin of u -> v is v -> u.
-  struct HalfEdge
-  {
-    std::uint64_t key;
-    std::uint32_t tri;
-    std::uint32_t edge;
-  };
-  std::vector<HalfEdge> h;
-  h.reserve(3 * tri_.size());
   for (std::uint32_t t = 0; t < tri_.size(); ++t)
-    for (std::uint32_t e = 0; e < 3; ++e) {
-      const std::uint64_t u = tri_[t][e], v = tri_[t][(e + 1) % 3];
-      h.push_back({u << 32 | v, t, e});
-      around_[u] = t;
+    for (int e = 0; e < 3; ++e)
+      around_[tri_[t][e]] = t;
+  // The twin of u -> v is v -> u.
+  const DirectedEdges edges(tri_);
+  for (std::uint32_t u = 0; u < edges.numIds(); ++u)
+    for (std::size_t e = edges.begin(u); e < edges.end(u); ++e) {
+      if (e + 1 < edges.end(u) && edges.to(e) == edges.to(e + 1))
+        return false; // the same directed edge twice
+      const std::size_t twin = edges.find(edges.to(e), u);
+      if (twin == DirectedEdges::kNone)
+        return false;
+      nbr_[edges.triangle(e)][edges.corner(e)] = edges.triangle(twin);
     }
-  std::sort(h.begin(), h.end(), [](const HalfEdge& x, const HalfEdge& y) { return x.key < y.key; });
-  for (std::size_t i = 0; i + 1 < h.size(); ++i)
-    if (h[i].key == h[i + 1].key)
-      return false; // the same directed edge twice
-  for (const HalfEdge& x : h) {
-    const std::uint64_t twin = (x.key << 32) | (x.key >> 32);
-    const auto it = std::lower_bound(
-        h.begin(), h.end(), twin, [](const HalfEdge& y, std::uint64_t k) { return y.key < k; });
-    if (it == h.end() || it->key != twin)
-      return false;
-    nbr_[x.tri][x.edge] = it->tri;
-  }
   return true;
 }
 

@@ -62,6 +62,10 @@ PointGrid::build(const double* xyz, const std::vector<std::uint32_t>& ids)
   std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
   for (const std::uint32_t v : ids)
     ids_[fill[grid_.cellOf(xyz + 3 * std::size_t(v))]++] = v;
+  xyz_.resize(3 * ids_.size());
+  for (std::size_t n = 0; n < ids_.size(); ++n)
+    for (int k = 0; k < 3; ++k)
+      xyz_[3 * n + k] = xyz[3 * std::size_t(ids_[n]) + k];
 }
 
 void

@@ -62,6 +62,18 @@ public:
   {
     return 1.0 / inv_size_;
   }
+  /** A box that holds every point binned to cell (i, j, k): the cell grown
+   * by far more than the rounding of cellCoord(); the outer cells, which
+   * also take the points clamped into them, reach to infinity. */
+  void
+  cellBox(const int ijk[3], double lo[3], double hi[3]) const
+  {
+    const double size = cellSize(), margin = 1e-6 * size;
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = ijk[k] == 0 ? -HUGE_VAL : lo_[k] + double(ijk[k]) * size - margin;
+      hi[k] = ijk[k] == dim_[k] - 1 ? HUGE_VAL : lo_[k] + double(ijk[k] + 1) * size + margin;
+    }
+  }
 
   /** Visit the indices of the cells that meet box [qlo, qhi]. */
   template <class F>
@@ -131,15 +143,28 @@ public:
   }
 
   /** Visit the indexed points in box [qlo, qhi] (and possibly some near it)
-   * cell by cell in rings around the cell of \a centre, until \a stop(point)
-   * returns true; returns whether it did. For searches that end at the
-   * first hit, which is most likely near the centre. */
+   * cell by cell in rings around the cell of \a centre, until
+   * \a stop(point, its coordinates) returns true; returns whether it did. For searches that end at
+   * the first hit, which is most likely near the centre. */
   template <class Stop>
   bool
   anyInBoxNearFirst(const double qlo[3],
                     const double qhi[3],
                     const double centre[3],
                     Stop stop) const
+  {
+    return anyInBoxNearFirst(
+        qlo, qhi, centre, stop, [](const double*, const double*) { return true; });
+  }
+  /** The same, skipping every non-empty cell whose box (GridGeometry::cellBox)
+   * \a may_hold(lo, hi) rejects. */
+  template <class Stop, class CellFilter>
+  bool
+  anyInBoxNearFirst(const double qlo[3],
+                    const double qhi[3],
+                    const double centre[3],
+                    Stop stop,
+                    CellFilter may_hold) const
   {
     int a[3], b[3], c[3];
     for (int k = 0; k < 3; ++k) {
@@ -153,19 +178,30 @@ public:
       if (i < a[0] || i > b[0] || j < a[1] || j > b[1] || k < a[2] || k > b[2])
         return false;
       const std::size_t id = grid_.index(i, j, k);
+      if (start_[id] == start_[id + 1])
+        return false;
+      const int ijk[3] = {i, j, k};
+      double lo[3], hi[3];
+      grid_.cellBox(ijk, lo, hi);
+      if (!may_hold(lo, hi))
+        return false;
       for (std::uint32_t n = start_[id]; n < start_[id + 1]; ++n)
-        if (stop(ids_[n]))
+        if (stop(ids_[n], &xyz_[3 * std::size_t(n)]))
           return true;
       return false;
     };
+    // Ring r is the shell of the cube of cells within r of c, cut to the box
+    // (which may be flat: the loops never leave it).
     for (int r = 0; r <= rings; ++r)
-      for (int dk = -r; dk <= r; ++dk)
-        for (int dj = -r; dj <= r; ++dj) {
-          // On the ring's outer faces every i; inside it only the two ends.
-          const bool face = dk == -r || dk == r || dj == -r || dj == r;
-          for (int di = -r; di <= r; di += (face || r == 0) ? 1 : 2 * r)
-            if (cell(c[0] + di, c[1] + dj, c[2] + dk))
-              return true;
+      for (int dk = std::max(-r, a[2] - c[2]); dk <= std::min(r, b[2] - c[2]); ++dk)
+        for (int dj = std::max(-r, a[1] - c[1]); dj <= std::min(r, b[1] - c[1]); ++dj) {
+          if (dk == -r || dk == r || dj == -r || dj == r) { // on the shell: every i
+            for (int di = std::max(-r, a[0] - c[0]); di <= std::min(r, b[0] - c[0]); ++di)
+              if (cell(c[0] + di, c[1] + dj, c[2] + dk))
+                return true;
+          }
+          else if (cell(c[0] - r, c[1] + dj, c[2] + dk) || cell(c[0] + r, c[1] + dj, c[2] + dk))
+            return true; // inside it only the two ends (r > 0 here)
         }
     return false;
   }
@@ -183,6 +219,7 @@ private:
   GridGeometry grid_;
   double lo_[3] = {0, 0, 0}, hi_[3] = {0, 0, 0};
   std::vector<std::uint32_t> start_, ids_;
+  std::vector<double> xyz_; // the coordinates of ids_[n] at 3 n: scans read them in order
 };
 
 /** Triangles bucketed by the grid cells their bounding boxes meet, on a

@@ -21,6 +21,7 @@ pcl_gamma_add_gtest(test_delaunay3d test_delaunay3d.cpp)
 pcl_gamma_add_gtest(test_delaunay3d_validate test_delaunay3d_validate.cpp)
 pcl_gamma_add_gtest(test_constriction test_constriction.cpp hamilton_validator.cpp)
 pcl_gamma_add_gtest(test_gamma_constriction test_gamma_constriction.cpp hamilton_validator.cpp)
+pcl_gamma_add_gtest(test_hull_check test_hull_check.cpp)
 pcl_gamma_add_gtest(test_augmentation_parts test_augmentation_parts.cpp)
 pcl_gamma_add_gtest(test_augmentation test_augmentation.cpp hamilton_validator.cpp)
 

@@ -803,6 +803,97 @@ TEST(PointGrid, BoxQueriesMissNothing)
   EXPECT_GT(checked, 3000u);
 }
 
+// The ring search used by the lens and vertex-in-cell searches: every
+// indexed point in the box exactly once, with its coordinates, from any
+// centre (also outside the box); the cell box holds every point binned to the
+// cell; a cell the filter rejects is not entered; the search ends at a hit.
+TEST(PointGrid, NearFirstSearchVisitsTheBoxOnceAndHonoursTheCellFilter)
+{
+  std::mt19937 rng(515);
+  std::size_t checked = 0, rejected_cells = 0;
+  for (const auto& named : gridPointSets()) {
+    const std::vector<double>& xyz = named.second;
+    const std::uint32_t n = std::uint32_t(xyz.size() / 3);
+    std::vector<std::uint32_t> ids;
+    for (std::uint32_t v = 0; v < n; ++v)
+      ids.push_back(v);
+    PointGrid grid;
+    grid.build(xyz.data(), ids);
+    const GridGeometry& g = grid.geometry();
+    auto cellOf = [&](std::uint32_t v, int ijk[3]) {
+      for (int k = 0; k < 3; ++k)
+        ijk[k] = g.cellCoord(k, xyz[3 * v + k]);
+    };
+    for (std::uint32_t v = 0; v < n; ++v) {
+      int ijk[3];
+      cellOf(v, ijk);
+      double lo[3], hi[3];
+      g.cellBox(ijk, lo, hi);
+      ASSERT_TRUE(inBox(&xyz[3 * v], lo, hi)) << named.first << ": point " << v;
+    }
+    std::uniform_int_distribution<std::uint32_t> pick(0, n - 1);
+    for (const auto& box : queryBoxes(xyz, rng, 100)) {
+      const double* qlo = box.data();
+      const double* qhi = box.data() + 3;
+      // Centres at a point, at a box corner, and far outside.
+      const std::uint32_t at = pick(rng);
+      const double centres[3][3] = {{xyz[3 * at], xyz[3 * at + 1], xyz[3 * at + 2]},
+                                    {qlo[0], qhi[1], qlo[2]},
+                                    {-1e9, 1e9, 0.0}};
+      for (const auto& centre : centres)
+        for (int filtered = 0; filtered < 2; ++filtered) {
+          // The filter rejects the cells whose lower x corner lies in the
+          // upper half of the points' x range (an arbitrary, box-based rule).
+          const double split = 0.5 * (grid.lower()[0] + grid.upper()[0]);
+          auto may_hold = [&](const double* lo, const double*) {
+            return !filtered || !(lo[0] > split);
+          };
+          std::vector<int> times(n, 0);
+          const bool hit = grid.anyInBoxNearFirst(
+              qlo,
+              qhi,
+              centre,
+              [&](std::uint32_t v, const double* p) {
+                EXPECT_LT(v, n);
+                EXPECT_TRUE(p[0] == xyz[3 * v] && p[1] == xyz[3 * v + 1] && p[2] == xyz[3 * v + 2]);
+                ++times[v];
+                return false;
+              },
+              may_hold);
+          ASSERT_FALSE(hit);
+          for (std::uint32_t v = 0; v < n; ++v) {
+            ASSERT_LE(times[v], 1) << named.first << ": point " << v << " visited twice";
+            int ijk[3];
+            cellOf(v, ijk);
+            double lo[3], hi[3];
+            g.cellBox(ijk, lo, hi);
+            const bool expected = inBox(&xyz[3 * v], qlo, qhi) && may_hold(lo, hi);
+            rejected_cells += inBox(&xyz[3 * v], qlo, qhi) && !may_hold(lo, hi);
+            if (expected) {
+              ASSERT_EQ(times[v], 1) << named.first << ": missed point " << v;
+            }
+            if (!may_hold(lo, hi)) {
+              ASSERT_EQ(times[v], 0) << named.first << ": entered a rejected cell";
+            }
+          }
+          ++checked;
+        }
+      // A search that stops at a given point in the box reports the hit.
+      if (inBox(&xyz[3 * at], qlo, qhi)) {
+        std::size_t visits = 0;
+        EXPECT_TRUE(
+            grid.anyInBoxNearFirst(qlo, qhi, centres[0], [&](std::uint32_t v, const double*) {
+              ++visits;
+              return v == at;
+            }));
+        EXPECT_GE(visits, 1u);
+      }
+    }
+  }
+  EXPECT_GT(checked, 5000u);
+  EXPECT_GT(rejected_cells, 100u); // the filter did reject cells with points in the box
+}
+
 TEST(PointGrid, NoPointsIndexed)
 {
   const std::vector<double> xyz = {0, 0, 0, 1, 1, 1};
@@ -1474,6 +1565,69 @@ TEST(GammaGraph, ScaledByPowersOfTwo)
                         << (expected[i][ci] ? "in" : "out");
     EXPECT_EQ(wrong, 0u) << "scale 2^" << e;
   }
+}
+
+// The lens is thickest on its axis: the poles m +- (R - h) n. A point just
+// inside a pole must be found, one just outside must not, for normals along
+// an axis and oblique, at several c; this is where the search box and the
+// cell filter are tightest. 400 points on a shell outside the diametral ball
+// make the grid fine and keep the triangle from being a Delaunay triangle.
+TEST(GammaGraph, PointsAtTheLensPoles)
+{
+  std::mt19937 rng(1313);
+  std::normal_distribution<double> gauss;
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double s3 = std::sqrt(3.0) / 2.0;
+  std::size_t checked = 0;
+  for (const double c : {-0.1, -0.5, -0.9}) {
+    const double q = 1.0 + c;
+    const double pole = q / (1.0 + std::sqrt(1.0 - q * q)); // R - h for r = 1
+    for (int oblique = 0; oblique < 2; ++oblique)
+      for (const double side : {1.0, -1.0})
+        for (const double f : {0.98, 1.02}) {
+          // An orthonormal frame (e1, e2, n): n = z, or a skew direction.
+          double n[3] = {0.0, 0.0, 1.0}, e1[3] = {1.0, 0.0, 0.0}, e2[3] = {0.0, 1.0, 0.0};
+          if (oblique) {
+            const double l = std::sqrt(1.0 + 4.0 + 9.0);
+            n[0] = 1.0 / l, n[1] = 2.0 / l, n[2] = 3.0 / l;
+            const double m = std::sqrt(4.0 + 1.0);
+            e1[0] = 2.0 / m, e1[1] = -1.0 / m, e1[2] = 0.0;
+            e2[0] = n[1] * e1[2] - n[2] * e1[1];
+            e2[1] = n[2] * e1[0] - n[0] * e1[2];
+            e2[2] = n[0] * e1[1] - n[1] * e1[0];
+          }
+          auto at = [&](double x, double y, double z) {
+            return std::array<double, 3>{x * e1[0] + y * e2[0] + z * n[0],
+                                         x * e1[1] + y * e2[1] + z * n[1],
+                                         x * e1[2] + y * e2[2] + z * n[2]};
+          };
+          std::vector<double> xyz;
+          for (const auto& p :
+               {at(1, 0, 0), at(-0.5, s3, 0), at(-0.5, -s3, 0), at(0, 0, side * f * pole)})
+            xyz.insert(xyz.end(), p.begin(), p.end());
+          for (int i = 0; i < 400; ++i) {
+            double d[3] = {gauss(rng), gauss(rng), gauss(rng)};
+            const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+            const double radius = 1.05 + 0.5 * u(rng);
+            for (double& x : d)
+              xyz.push_back(radius * x / len);
+          }
+          Delaunay3D dt;
+          ASSERT_TRUE(dt.build(xyz));
+          std::vector<std::uint32_t> reps;
+          for (std::uint32_t v = 0; v < dt.numPoints(); ++v)
+            reps.push_back(v);
+          PointGrid grid;
+          grid.build(dt.point(0), reps);
+          ASSERT_EQ(delaunayTriangles(dt).count(Tri{0, 1, 2}), 0u);
+          GammaGraph g(dt, grid);
+          EXPECT_EQ(g.contains(0, 1, 2, c), f > 1.0)
+              << "c " << c << (oblique ? " oblique" : " along z") << " side " << side << " at " << f
+              << " of the pole";
+          ++checked;
+        }
+  }
+  EXPECT_EQ(checked, 24u);
 }
 
 } // namespace

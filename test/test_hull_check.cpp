@@ -1,0 +1,115 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+// The constriction's and the augmentation's closing check (isClosedSphere)
+// and the edge index under it (also Surface's adjacency): each way of
+// failing, on small triangle sets.
+
+#include "directed_edges.h"
+#include "hull_check.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace
+{
+
+using pcl_gamma::detail::DirectedEdges;
+using pcl_gamma::detail::isClosedSphere;
+using Triangles = std::vector<std::array<std::uint32_t, 3>>;
+
+/** The outward tetrahedron on vertices a, b, c, d. */
+Triangles
+tetrahedron(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d)
+{
+  return {{a, c, b}, {a, b, d}, {a, d, c}, {b, c, d}};
+}
+
+Triangles
+joined(Triangles x, const Triangles& y)
+{
+  x.insert(x.end(), y.begin(), y.end());
+  return x;
+}
+
+/** The 3 x 3 grid on a torus, each square cut by a diagonal: 9 vertices,
+ * 18 triangles, every link a hexagon, Euler characteristic 0. */
+Triangles
+torus()
+{
+  Triangles t;
+  auto id = [](int i, int j) { return std::uint32_t(3 * (i % 3) + (j % 3)); };
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      t.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      t.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return t;
+}
+
+std::string
+why(const Triangles& t)
+{
+  std::string reason;
+  if (isClosedSphere(t, &reason))
+    return "closed sphere";
+  return reason;
+}
+
+TEST(HullCheck, TetrahedronAndOctahedronAreSpheres)
+{
+  EXPECT_EQ(why(tetrahedron(0, 1, 2, 3)), "closed sphere");
+  // Sparse, large ids: the check does not assume 0..n-1.
+  EXPECT_EQ(why(tetrahedron(7, 1000000, 42, 3)), "closed sphere");
+  const Triangles octahedron = {
+      {0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  EXPECT_EQ(why(octahedron), "closed sphere");
+}
+
+TEST(HullCheck, EachFailureIsNamed)
+{
+  EXPECT_EQ(why({}), "0 connected components");
+  Triangles t = tetrahedron(0, 1, 2, 3);
+  t[0] = {0, 0, 1};
+  EXPECT_EQ(why(t), "degenerate triangle");
+
+  t = tetrahedron(0, 1, 2, 3);
+  std::swap(t[1][0], t[1][1]); // one face turned over
+  EXPECT_EQ(why(t), "a directed edge occurs twice");
+
+  t = tetrahedron(0, 1, 2, 3);
+  t.pop_back();
+  EXPECT_EQ(why(t), "an edge with one triangle: not closed");
+
+  // Two tetrahedra sharing vertex 0: closed, but 0's link is two cycles.
+  EXPECT_EQ(why(joined(tetrahedron(0, 1, 2, 3), tetrahedron(0, 4, 5, 6))),
+            "vertex 0 has a pinched link");
+  EXPECT_EQ(why(joined(tetrahedron(0, 1, 2, 3), tetrahedron(4, 5, 6, 7))),
+            "2 connected components");
+  EXPECT_EQ(why(torus()), "Euler characteristic 0, expected 2");
+}
+
+TEST(DirectedEdges, FindsEveryEdgeAndNothingElse)
+{
+  const Triangles t = torus();
+  const DirectedEdges edges(t);
+  EXPECT_EQ(edges.size(), 54u);
+  EXPECT_EQ(edges.numIds(), 9u);
+  for (std::uint32_t k = 0; k < t.size(); ++k)
+    for (int c = 0; c < 3; ++c) {
+      const std::size_t e = edges.find(t[k][c], t[k][(c + 1) % 3]);
+      ASSERT_NE(e, DirectedEdges::kNone);
+      EXPECT_EQ(edges.triangle(e), k);
+      EXPECT_EQ(edges.corner(e), c);
+    }
+  std::size_t found = 0;
+  for (std::uint32_t u = 0; u < 12; ++u)
+    for (std::uint32_t v = 0; v < 12; ++v)
+      found += edges.find(u, v) != DirectedEdges::kNone;
+  EXPECT_EQ(found, 54u);
+  EXPECT_EQ(edges.begin(100), edges.end(100)); // an id above every vertex
+}
+
+} // namespace
