@@ -262,6 +262,15 @@ Augmenter::noVertexIn(const std::uint32_t cell[4]) const
 }
 
 bool
+sharesVertex(const Surface::Triangle& s, const Surface::Triangle& t)
+{
+  for (const std::uint32_t v : s)
+    if (v == t[0] || v == t[1] || v == t[2])
+      return true;
+  return false;
+}
+
+bool
 Augmenter::embedded(const Surface::Triangle& t)
 {
   double lo[3], hi[3];
@@ -271,11 +280,27 @@ Augmenter::embedded(const Surface::Triangle& t)
   }
   bool ok = true;
   auto point = [&](std::uint32_t v) { return p(v); };
-  triangles_.forEachNear(lo, hi, [&](std::uint32_t s) {
-    if (ok && surface_.alive(s) &&
-        !detail::meetOnlyInSharedFace(t.data(), surface_.triangle(s).data(), point))
-      ok = false;
-  });
+  // A triangle that meets t has a point on t's plane, so only the cells the
+  // plane passes through need to be looked in (and none after a failure).
+  const detail::TrianglePlane plane(p(t[0]), p(t[1]), p(t[2]));
+  triangles_.forEachNear(
+      lo,
+      hi,
+      [&](std::uint32_t s) {
+        if (!ok || !surface_.alive(s))
+          return;
+        const Surface::Triangle& st = surface_.triangle(s);
+        if (!sharesVertex(t, st)) { // apart when strictly on one side
+          const int side = plane.side(p(st[0]));
+          if (side != 0 && plane.side(p(st[1])) == side && plane.side(p(st[2])) == side)
+            return;
+        }
+        if (!detail::meetOnlyInSharedFace(t.data(), st.data(), point))
+          ok = false;
+      },
+      [&](const double* cell_lo, const double* cell_hi) {
+        return ok && plane.mayMeet(cell_lo, cell_hi);
+      });
   return ok;
 }
 

@@ -12,6 +12,7 @@
 #include <pcl_gamma/predicates.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace pcl_gamma
 {
@@ -196,6 +197,67 @@ meetOnlyInSharedFaceCoords(const double* const s[3],
       return false;
   }
   return true;
+}
+
+TrianglePlane::TrianglePlane(const double* a, const double* b, const double* c) : a_(a)
+{
+  // In units of the largest coordinate difference, so that the normal
+  // neither under- nor overflows.
+  double e1[3], e2[3], big = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    e1[k] = b[k] - a[k];
+    e2[k] = c[k] - a[k];
+    big = std::max({big, std::fabs(e1[k]), std::fabs(e2[k]), std::fabs(c[k] - b[k])});
+  }
+  if (!(big > 1e-290) || !std::isfinite(big))
+    return;
+  scale_ = 1.0 / big;
+  for (int k = 0; k < 3; ++k) {
+    e1[k] *= scale_;
+    e2[k] *= scale_;
+  }
+  for (int k = 0; k < 3; ++k) {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    n_[k] = e1[i] * e2[j] - e1[j] * e2[i];
+    n_abs_[k] = std::fabs(e1[i] * e2[j]) + std::fabs(e1[j] * e2[i]) + std::fabs(n_[k]);
+  }
+}
+
+bool
+TrianglePlane::mayMeet(const double lo[3], const double hi[3]) const
+{
+  if (scale_ == 0.0)
+    return true;
+  // n.(x - a) over the box is centre +- spread.
+  double centre = 0.0, spread = 0.0, size = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double l = (lo[k] - a_[k]) * scale_, h = (hi[k] - a_[k]) * scale_;
+    if (!std::isfinite(l) || !std::isfinite(h))
+      return true;
+    const double mid = 0.5 * (l + h), half = 0.5 * (h - l);
+    centre += n_[k] * mid;
+    spread += std::fabs(n_[k]) * half;
+    size += n_abs_[k] * (std::fabs(mid) + half);
+  }
+  // The normal's components are off by at most ~1e-16 n_abs, the sums by a
+  // few roundings of size: 1e-12 size covers both many times over.
+  const double tolerance = 1e-12 * size + 1e-300;
+  return std::fabs(centre) <= spread + tolerance;
+}
+
+int
+TrianglePlane::side(const double* x) const
+{
+  if (scale_ == 0.0)
+    return 0;
+  double value = 0.0, size = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double d = (x[k] - a_[k]) * scale_;
+    value += n_[k] * d;
+    size += n_abs_[k] * std::fabs(d);
+  }
+  const double tolerance = 1e-12 * size + 1e-300; // as in mayMeet()
+  return value > tolerance ? 1 : value < -tolerance ? -1 : 0;
 }
 
 } // namespace detail

@@ -27,6 +27,28 @@ bool
 inClosedTetrahedron(
     const double* a, const double* b, const double* c, const double* d, const double* x);
 
+/** The plane of a triangle, for culling in floating point before the exact
+ * tests: mayMeet() is false only when the closed box is certainly strictly on
+ * one side of the plane, side() is 0 unless the side is certain (a tolerance
+ * far above the rounding of the normal and of the distance; overflow and
+ * infinite bounds give the undecided answer). */
+class TrianglePlane
+{
+public:
+  TrianglePlane(const double* a, const double* b, const double* c);
+  bool
+  mayMeet(const double lo[3], const double hi[3]) const;
+  /** The sign of orient3d(a, b, c, x) when the floating-point value is far
+   * from zero, else 0. */
+  int
+  side(const double* x) const;
+
+private:
+  const double* a_;
+  double scale_ = 0.0; // 1 / the largest coordinate difference; 0: cull nothing
+  double n_[3] = {0, 0, 0}, n_abs_[3] = {0, 0, 0}; // normal and its rounding scale
+};
+
 /** Two triangles given by vertex ids \a s, \a t (coordinates through \a point,
  * a callable id -> const double*): is their intersection exactly the face
  * spanned by the vertices they share (empty, a vertex or an edge)? This is

@@ -90,6 +90,26 @@ public:
         for (int i = a[0]; i <= b[0]; ++i)
           f(index(i, j, k));
   }
+  /** The same, skipping every cell whose cellBox() \a may_hold(lo, hi) rejects. */
+  template <class F, class CellFilter>
+  void
+  forEachCell(const double qlo[3], const double qhi[3], F f, CellFilter may_hold) const
+  {
+    int a[3], b[3];
+    for (int k = 0; k < 3; ++k) {
+      a[k] = cellCoord(k, qlo[k]);
+      b[k] = cellCoord(k, qhi[k]);
+    }
+    int ijk[3];
+    double lo[3], hi[3];
+    for (ijk[2] = a[2]; ijk[2] <= b[2]; ++ijk[2])
+      for (ijk[1] = a[1]; ijk[1] <= b[1]; ++ijk[1])
+        for (ijk[0] = a[0]; ijk[0] <= b[0]; ++ijk[0]) {
+          cellBox(ijk, lo, hi);
+          if (may_hold(lo, hi))
+            f(index(ijk[0], ijk[1], ijk[2]));
+        }
+  }
   /** Cells meeting the box, counted without visiting them. */
   std::size_t
   countCells(const double qlo[3], const double qhi[3]) const
@@ -246,6 +266,14 @@ public:
   void
   forEachNear(const double qlo[3], const double qhi[3], F f)
   {
+    forEachNear(qlo, qhi, f, [](const double*, const double*) { return true; });
+  }
+  /** The same, looking only in the cells whose cellBox() \a may_hold(lo, hi)
+   * accepts: a triangle is still found when one of its cells is accepted. */
+  template <class F, class CellFilter>
+  void
+  forEachNear(const double qlo[3], const double qhi[3], F f, CellFilter may_hold)
+  {
     ++stamp_;
     auto visit = [&](std::uint32_t t) {
       if (t >= seen_.size())
@@ -257,14 +285,18 @@ public:
         f(t);
     };
     for (const Level& level : levels_)
-      level.grid.forEachCell(qlo, qhi, [&](std::size_t cell) {
-        for (std::uint32_t i = level.start[cell]; i < level.start[cell + 1]; ++i)
-          visit(level.ids[i]);
-        const auto it = level.added.find(cell);
-        if (it != level.added.end())
-          for (const std::uint32_t t : it->second)
-            visit(t);
-      });
+      level.grid.forEachCell(
+          qlo,
+          qhi,
+          [&](std::size_t cell) {
+            for (std::uint32_t i = level.start[cell]; i < level.start[cell + 1]; ++i)
+              visit(level.ids[i]);
+            const auto it = level.added.find(cell);
+            if (it != level.added.end())
+              for (const std::uint32_t t : it->second)
+                visit(t);
+          },
+          may_hold);
   }
 
 private:

@@ -518,6 +518,70 @@ TEST(SimplexMeet, TrianglePairsMatchExactClipping)
 
 /** Hand-made segment/triangle cases with the expected answer written down;
  * the reference is held to them too. */
+// The floating-point plane used to cull before the exact tests: whenever it
+// decides, it agrees with orient3d (on every family, also scaled by 2^+-200,
+// where only the tolerance can be wrong); a box it rejects has all eight
+// corners strictly on one side. It must also decide most generic cases, or
+// it culls nothing.
+TEST(SimplexMeet, TrianglePlaneAgreesWithOrient3d)
+{
+  using pcl_gamma::detail::TrianglePlane;
+  using pcl_gamma::predicates::orient3d;
+  PointSource src(111);
+  for (const int e : {0, 200, -200})
+    for (int family = 0; family < 6; ++family) {
+      int decided = 0, cases = 0, rejected = 0;
+      for (int n = 0; n < casesFor(family); ++n) {
+        P3 a = src.draw(family), b = src.draw(family), c = src.draw(family);
+        P3 x = src.draw(family), y = src.draw(family);
+        for (P3* q : {&a, &b, &c, &x, &y})
+          for (double& v : *q)
+            v = std::ldexp(v, e);
+        if (collinearQ(a.data(), b.data(), c.data()))
+          continue;
+        const TrianglePlane plane(a.data(), b.data(), c.data());
+        const int side = plane.side(x.data());
+        if (side != 0) {
+          ASSERT_EQ(side, orient3d(a.data(), b.data(), c.data(), x.data()))
+              << "2^" << e << " family " << family << ": " << str(a) << str(b) << str(c) << " x "
+              << str(x);
+          ++decided;
+        }
+        ++cases;
+        // The box spanned by x and y.
+        double lo[3], hi[3];
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = std::min(x[k], y[k]);
+          hi[k] = std::max(x[k], y[k]);
+        }
+        if (!plane.mayMeet(lo, hi)) {
+          ++rejected;
+          const int o = orient3d(a.data(), b.data(), c.data(), lo);
+          ASSERT_NE(o, 0);
+          for (int corner = 0; corner < 8; ++corner) {
+            const double q[3] = {
+                corner & 1 ? hi[0] : lo[0], corner & 2 ? hi[1] : lo[1], corner & 4 ? hi[2] : lo[2]};
+            ASSERT_EQ(orient3d(a.data(), b.data(), c.data(), q), o)
+                << "2^" << e << " family " << family << ": a rejected box meets the plane";
+          }
+        }
+        // A box around a vertex always may meet the plane.
+        ASSERT_TRUE(plane.mayMeet(a.data(), a.data()));
+      }
+      if (family == 3) { // generic doubles: nearly always decided
+        EXPECT_GT(decided, cases * 9 / 10) << "2^" << e;
+        EXPECT_GT(rejected, cases / 10) << "2^" << e;
+      }
+    }
+  const P3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
+  const TrianglePlane plane(a.data(), b.data(), c.data());
+  const double lo[3] = {-HUGE_VAL, -1, 1}, hi[3] = {0, 1, 2};
+  EXPECT_TRUE(plane.mayMeet(lo, hi)); // infinite bounds are never rejected
+  const double above[3] = {0.3, 0.3, 1e-300}, on[3] = {0.3, 0.3, 0.0};
+  EXPECT_EQ(plane.side(on), 0);
+  EXPECT_EQ(plane.side(above), 0); // below the tolerance: undecided, not wrong
+}
+
 TEST(SimplexMeet, SegmentTriangleHandMade)
 {
   struct Case
