@@ -216,11 +216,15 @@ TrianglePlane::TrianglePlane(const double* a, const double* b, const double* c) 
     e1[k] *= scale_;
     e2[k] *= scale_;
   }
+  double largest = 0.0;
   for (int k = 0; k < 3; ++k) {
     const int i = (k + 1) % 3, j = (k + 2) % 3;
     n_[k] = e1[i] * e2[j] - e1[j] * e2[i];
     n_abs_[k] = std::fabs(e1[i] * e2[j]) + std::fabs(e1[j] * e2[i]) + std::fabs(n_[k]);
+    largest = std::max(largest, n_abs_[k]);
   }
+  if (largest < 1e-150)
+    scale_ = 0.0; // a sliver whose normal may have underflowed: decide nothing
 }
 
 bool

@@ -80,15 +80,8 @@ public:
   void
   forEachCell(const double qlo[3], const double qhi[3], F f) const
   {
-    int a[3], b[3];
-    for (int k = 0; k < 3; ++k) {
-      a[k] = cellCoord(k, qlo[k]);
-      b[k] = cellCoord(k, qhi[k]);
-    }
-    for (int k = a[2]; k <= b[2]; ++k)
-      for (int j = a[1]; j <= b[1]; ++j)
-        for (int i = a[0]; i <= b[0]; ++i)
-          f(index(i, j, k));
+    // The inlined filter is constant, so the unused cell boxes are not computed.
+    forEachCell(qlo, qhi, f, [](const double*, const double*) { return true; });
   }
   /** The same, skipping every cell whose cellBox() \a may_hold(lo, hi) rejects. */
   template <class F, class CellFilter>
@@ -164,8 +157,9 @@ public:
 
   /** Visit the indexed points in box [qlo, qhi] (and possibly some near it)
    * cell by cell in rings around the cell of \a centre, until
-   * \a stop(point, its coordinates) returns true; returns whether it did. For searches that end at
-   * the first hit, which is most likely near the centre. */
+   * \a stop(point, its coordinates) returns true; returns whether it did.
+   * For searches that end at the first hit, which is most likely near the
+   * centre. */
   template <class Stop>
   bool
   anyInBoxNearFirst(const double qlo[3],
