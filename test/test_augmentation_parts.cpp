@@ -11,6 +11,7 @@
 // touching, co-planar and co-linear cases are common) and doubles; all use
 // fixed seeds.
 
+#include "cpp_int.h"
 #include "gamma_graph.h"
 #include "hull_check.h"
 #include "simplex_meet.h"
@@ -21,18 +22,6 @@
 #include <pcl_gamma/predicates.h>
 
 #include <gtest/gtest.h>
-
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wconversion"
-#pragma GCC diagnostic ignored "-Wsign-conversion"
-#pragma GCC diagnostic ignored "-Wshadow"
-#pragma GCC diagnostic ignored "-Wpedantic"
-#if defined(__GNUC__) && !defined(__clang__)
-// GCC 12 -O2 false positive inside boost::rational<cpp_int>::normalize().
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <boost/multiprecision/cpp_int.hpp>
-#pragma GCC diagnostic pop
 
 #include <algorithm>
 #include <array>

@@ -8,21 +8,11 @@
 // determinism. Heavy cases have "Heavy" in their name, so that slow configurations (sanitizers)
 // can drop them with --gtest_filter=-*Heavy*. All random inputs use fixed seeds.
 
+#include "cpp_int.h"
+
 #include <pcl_gamma/delaunay3d.h>
 #include <pcl_gamma/predicates.h>
 #include <pcl_gamma/xyz_io.h>
-
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wconversion"
-#pragma GCC diagnostic ignored "-Wsign-conversion"
-#pragma GCC diagnostic ignored "-Wshadow"
-#pragma GCC diagnostic ignored "-Wpedantic"
-#if defined(__GNUC__) && !defined(__clang__)
-// GCC 12 -O2 false positive inside boost::rational<cpp_int>::normalize().
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <boost/multiprecision/cpp_int.hpp>
-#pragma GCC diagnostic pop
 
 #include <gtest/gtest.h>
 

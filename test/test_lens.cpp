@@ -7,17 +7,12 @@
 // near-boundary and exactly-on-boundary points, and against the
 // gamma-indicator it is equivalent to (DESIGN §1.1).
 
+#include "cpp_int.h"
+
 #include <pcl_gamma/constriction.h>
 #include <pcl_gamma/predicates.h>
 
 #include <gtest/gtest.h>
-
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wconversion"
-#pragma GCC diagnostic ignored "-Wshadow"
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <boost/multiprecision/cpp_int.hpp>
-#pragma GCC diagnostic pop
 
 #include <array>
 #include <cmath>

@@ -8,19 +8,13 @@
 // really exercised (each test also checks that they decide often). And the
 // lexicographic perturbation: never zero, antisymmetric, label-independent.
 
+#include "cpp_int.h"
 #include "predicate_filters.h"
 #include "predicates_dd.h"
 
 #include <pcl_gamma/predicates.h>
 
 #include <gtest/gtest.h>
-
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wconversion"
-#pragma GCC diagnostic ignored "-Wshadow"
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <boost/multiprecision/cpp_int.hpp>
-#pragma GCC diagnostic pop
 
 #include <array>
 #include <cmath>

@@ -42,16 +42,12 @@
  * applied on top.
  */
 
+#include "cpp_int.h"
+
 #include <pcl_gamma/predicates.h>
 
 #include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
-
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wconversion"
-#pragma GCC diagnostic ignored "-Wshadow"
-#include <boost/multiprecision/cpp_int.hpp>
-#pragma GCC diagnostic pop
 
 #include <algorithm>
 #include <array>
