@@ -2,21 +2,18 @@
  * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
  * SPDX-License-Identifier: BSD-3-Clause
  */
+// The mesh writers. PCL's savePLYFile/saveOBJFile/saveVTKFile print 5
+// significant digits by default and know only the cloud's field types, so
+// these write the numbers themselves.
+
 #include "mesh_files.h"
 
-#include <pcl_gamma/xyz_io.h>
-
-#include <pcl/conversions.h>
-#include <pcl/io/obj_io.h>
-#include <pcl/io/pcd_io.h>
-#include <pcl/io/ply_io.h>
-#include <pcl/io/vtk_io.h>
-
 #include <algorithm>
+#include <cfloat>
 #include <cctype>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 
 namespace pcl_gamma_samples
@@ -24,121 +21,209 @@ namespace pcl_gamma_samples
 namespace
 {
 
-std::string
-extension(const std::string& path)
+/** double to float without undefined behaviour: out of range is infinite. */
+float
+toFloat(double v)
 {
-  const std::size_t dot = path.find_last_of('.');
-  if (dot == std::string::npos || path.find_first_of("/\\", dot) != std::string::npos)
-    return "";
-  std::string e = path.substr(dot);
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) {
-    return static_cast<char>(std::tolower(c));
-  });
-  return e;
+  if (v > FLT_MAX)
+    return HUGE_VALF;
+  if (v < -FLT_MAX)
+    return -HUGE_VALF;
+  return static_cast<float>(v);
 }
 
-/** Binary STL: PCL writes STL only through VTK, so it is written here. */
-bool
-saveStl(const std::string& path, const pcl::PolygonMesh& mesh)
+/** Shortest round-trip formatting is not in C++17's <cstdio>: max_digits10
+ * digits (%.9g of a float, %.17g of a double) read back to the same value. */
+std::string
+number(double v, Precision p)
 {
-  pcl::PointCloud<pcl::PointXYZ> points;
-  pcl::fromPCLPointCloud2(mesh.cloud, points);
-  std::ofstream out(path, std::ios::binary);
-  if (!out)
-    return false;
-  char header[80] = "pcl_gamma_reconstruct";
-  out.write(header, sizeof header);
-  const std::uint32_t count = static_cast<std::uint32_t>(mesh.polygons.size());
-  out.write(reinterpret_cast<const char*>(&count), sizeof count);
-  for (const auto& polygon : mesh.polygons) {
-    const auto& a = points[polygon.vertices[0]];
-    const auto& b = points[polygon.vertices[1]];
-    const auto& c = points[polygon.vertices[2]];
-    const float u[3] = {b.x - a.x, b.y - a.y, b.z - a.z}, v[3] = {c.x - a.x, c.y - a.y, c.z - a.z};
-    float n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-    const float len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    for (float& x : n)
-      x = len > 0.0f ? x / len : 0.0f;
-    const float record[12] = {n[0], n[1], n[2], a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z};
-    out.write(reinterpret_cast<const char*>(record), sizeof record);
-    const std::uint16_t attributes = 0;
-    out.write(reinterpret_cast<const char*>(&attributes), sizeof attributes);
+  char b[40];
+  if (p == Precision::Float32)
+    std::snprintf(b, sizeof b, "%.9g", static_cast<double>(toFloat(v)));
+  else
+    std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+template <typename T>
+void
+putLittleEndian(std::ostream& out, T value)
+{
+  unsigned char b[sizeof(T)];
+  std::memcpy(b, &value, sizeof(T));
+  // The byte order of the file, whatever the machine's.
+  const std::uint16_t probe = 1;
+  if (*reinterpret_cast<const unsigned char*>(&probe) == 0)
+    std::reverse(b, b + sizeof(T));
+  out.write(reinterpret_cast<const char*>(b), sizeof(T));
+}
+
+void
+writePly(std::ostream& out, const MeshData& m, bool ascii)
+{
+  const bool single = m.precision == Precision::Float32;
+  const char* type = single ? "float" : "double";
+  out << "ply\nformat " << (ascii ? "ascii" : "binary_little_endian") << " 1.0\n"
+      << "comment pcl_gamma: a closed mesh through every input point\n"
+      << "element vertex " << m.xyz.size() / 3 << "\n"
+      << "property " << type << " x\nproperty " << type << " y\nproperty " << type << " z\n"
+      << "element face " << m.triangles.size() << "\n"
+      << "property list uchar int vertex_indices\nend_header\n";
+  for (std::size_t i = 0; i + 2 < m.xyz.size(); i += 3) {
+    if (ascii)
+      out << number(m.xyz[i], m.precision) << ' ' << number(m.xyz[i + 1], m.precision) << ' '
+          << number(m.xyz[i + 2], m.precision) << '\n';
+    else
+      for (int k = 0; k < 3; ++k) {
+        if (single)
+          putLittleEndian(out, toFloat(m.xyz[i + k]));
+        else
+          putLittleEndian(out, m.xyz[i + k]);
+      }
   }
-  return bool(out);
+  for (const auto& t : m.triangles) {
+    if (ascii)
+      out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+    else {
+      putLittleEndian(out, std::uint8_t(3));
+      for (const std::uint32_t v : t)
+        putLittleEndian(out, static_cast<std::int32_t>(v));
+    }
+  }
+}
+
+void
+writeObj(std::ostream& out, const MeshData& m)
+{
+  out << "# pcl_gamma: a closed mesh through every input point\n";
+  for (std::size_t i = 0; i + 2 < m.xyz.size(); i += 3)
+    out << "v " << number(m.xyz[i], m.precision) << ' ' << number(m.xyz[i + 1], m.precision)
+        << ' ' << number(m.xyz[i + 2], m.precision) << '\n';
+  for (const auto& t : m.triangles)
+    out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+}
+
+void
+writeVtk(std::ostream& out, const MeshData& m)
+{
+  out << "# vtk DataFile Version 3.0\npcl_gamma mesh\nASCII\nDATASET POLYDATA\n"
+      << "POINTS " << m.xyz.size() / 3 << ' '
+      << (m.precision == Precision::Float32 ? "float" : "double") << '\n';
+  for (std::size_t i = 0; i + 2 < m.xyz.size(); i += 3)
+    out << number(m.xyz[i], m.precision) << ' ' << number(m.xyz[i + 1], m.precision) << ' '
+        << number(m.xyz[i + 2], m.precision) << '\n';
+  out << "POLYGONS " << m.triangles.size() << ' ' << 4 * m.triangles.size() << '\n';
+  for (const auto& t : m.triangles)
+    out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+}
+
+/** Binary STL: float32 coordinates and a unit normal per triangle. */
+void
+writeStl(std::ostream& out, const MeshData& m)
+{
+  char header[80] = {};
+  std::strncpy(header, "pcl_gamma: a closed mesh through every input point", sizeof header - 1);
+  out.write(header, sizeof header);
+  putLittleEndian(out, static_cast<std::uint32_t>(m.triangles.size()));
+  for (const auto& t : m.triangles) {
+    const double* a = &m.xyz[3 * t[0]];
+    const double* b = &m.xyz[3 * t[1]];
+    const double* c = &m.xyz[3 * t[2]];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (double& x : n)
+      putLittleEndian(out, toFloat(len > 0.0 ? x / len : 0.0));
+    for (const double* p : {a, b, c})
+      for (int k = 0; k < 3; ++k)
+        putLittleEndian(out, toFloat(p[k]));
+    putLittleEndian(out, std::uint16_t(0));
+  }
 }
 
 } // namespace
 
 bool
-loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error)
+meshFormatOf(const std::string& path, MeshFormat& format)
 {
-  if (!std::ifstream(path).good()) {
-    error = "cannot open '" + path + "'";
+  const std::size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || path.find_first_of("/\\", dot) != std::string::npos)
+    return false;
+  std::string e = path.substr(dot);
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) {
+    return static_cast<char>(std::tolower(c));
+  });
+  static const struct
+  {
+    const char* extension;
+    MeshFormat format;
+  } kFormats[] = {{".ply", MeshFormat::Ply},
+                  {".obj", MeshFormat::Obj},
+                  {".vtk", MeshFormat::Vtk},
+                  {".stl", MeshFormat::Stl}};
+  for (const auto& f : kFormats)
+    if (e == f.extension) {
+      format = f.format;
+      return true;
+    }
+  return false;
+}
+
+Precision
+writtenPrecision(MeshFormat format, Precision precision)
+{
+  return format == MeshFormat::Stl ? Precision::Float32 : precision;
+}
+
+std::size_t
+countFloatRounded(const std::vector<double>& xyz)
+{
+  return static_cast<std::size_t>(std::count_if(xyz.begin(), xyz.end(), [](double v) {
+    return static_cast<double>(toFloat(v)) != v;
+  }));
+}
+
+bool
+writeMesh(std::ostream& out,
+          MeshFormat format,
+          const MeshData& mesh,
+          const MeshWriteOptions& options)
+{
+  switch (format) {
+  case MeshFormat::Ply:
+    writePly(out, mesh, options.ply_ascii);
+    break;
+  case MeshFormat::Obj:
+    writeObj(out, mesh);
+    break;
+  case MeshFormat::Vtk:
+    writeVtk(out, mesh);
+    break;
+  case MeshFormat::Stl:
+    writeStl(out, mesh);
+    break;
+  }
+  return bool(out);
+}
+
+bool
+saveMesh(const std::string& path,
+         const MeshData& mesh,
+         const MeshWriteOptions& options,
+         std::string& error)
+{
+  MeshFormat format;
+  if (!meshFormatOf(path, format)) {
+    error = "unknown output extension of '" + path + "' (expected .ply, .obj, .vtk or .stl)";
     return false;
   }
-  const std::string e = extension(path);
-  int rc = 0;
-  if (e == ".xyz" || e == ".txt") {
-    std::vector<double> xyz;
-    if (!pcl_gamma::readXyz(path, xyz, &error))
-      return false;
-    cloud.clear();
-    for (std::size_t i = 0; i + 2 < xyz.size(); i += 3)
-      cloud.push_back(pcl::PointXYZ(float(xyz[i]), float(xyz[i + 1]), float(xyz[i + 2])));
-  }
-  else if (e == ".pcd") {
-    // PCL 1.13's reader can crash on a file whose header it rejected: check
-    // the header on its own first.
-    pcl::PCDReader reader;
-    pcl::PCLPointCloud2 header;
-    rc = reader.readHeader(path, header);
-    if (rc >= 0 && (header.fields.empty() || std::size_t(header.width) * header.height == 0))
-      rc = -1; // "no points to read": PCDReader::read would crash on it
-    if (rc >= 0)
-      rc = pcl::io::loadPCDFile(path, cloud);
-  }
-  else if (e == ".ply")
-    rc = pcl::io::loadPLYFile(path, cloud);
-  else if (e == ".obj")
-    rc = pcl::io::loadOBJFile(path, cloud);
-  else {
-    error = "unknown input extension of '" + path + "' (expected .pcd, .ply, .obj or .xyz)";
-    return false;
-  }
-  if (rc < 0) {
-    error = "cannot read a point cloud from '" + path + "'";
-    return false;
-  }
-  if (cloud.empty()) {
-    error = "'" + path + "' has no points";
+  std::ofstream out(path, std::ios::binary);
+  if (!out || !writeMesh(out, format, mesh, options) || !out.flush()) {
+    error = "cannot write the mesh to '" + path + "'";
     return false;
   }
   return true;
-}
-
-bool
-isMeshExtension(const std::string& path)
-{
-  const std::string e = extension(path);
-  return e == ".ply" || e == ".obj" || e == ".vtk" || e == ".stl";
-}
-
-bool
-saveMesh(const std::string& path, const pcl::PolygonMesh& mesh, std::string& error)
-{
-  const std::string e = extension(path);
-  bool ok = false;
-  if (e == ".ply")
-    ok = pcl::io::savePLYFile(path, mesh) == 0;
-  else if (e == ".obj")
-    ok = pcl::io::saveOBJFile(path, mesh) == 0;
-  else if (e == ".vtk")
-    ok = pcl::io::saveVTKFile(path, mesh) == 0;
-  else if (e == ".stl")
-    ok = saveStl(path, mesh);
-  if (!ok)
-    error = "cannot write the mesh to '" + path + "'";
-  return ok;
 }
 
 } // namespace pcl_gamma_samples

@@ -4,30 +4,70 @@
  */
 #pragma once
 
-// Reading point clouds and writing meshes by file extension, for the
-// command-line programs.
+// Writing meshes for the command-line programs, so that every vertex reads
+// back as the number it was computed on (DESIGN §4): PLY with float or double
+// properties, OBJ and VTK with max_digits10 digits (9 for float, 17 for
+// double). STL stores float32 by its format; countFloatRounded() says what
+// that loses.
 
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
-#include <pcl/PolygonMesh.h>
+#include "point_files.h"
 
+#include <array>
+#include <cstdint>
+#include <ostream>
 #include <string>
+#include <vector>
 
 namespace pcl_gamma_samples
 {
 
-/** Loads .pcd, .ply, .obj (vertices) or .xyz (x y z per line, # comments).
- * False with a message on a missing, empty or unreadable file, or an unknown
- * extension. */
-bool
-loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
+enum class MeshFormat
+{
+  Ply,
+  Obj,
+  Vtk,
+  Stl
+};
 
-/** Is the extension one saveMesh() writes (.ply, .obj, .vtk, .stl)? */
-bool
-isMeshExtension(const std::string& path);
+/** \brief A mesh to write: vertex coordinates (x,y,z triples), outward
+ * triangles indexing them, and the precision to write them in (Float32:
+ * every coordinate must be a float). */
+struct MeshData
+{
+  std::vector<double> xyz;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  Precision precision = Precision::Float64;
+};
 
-/** Writes the mesh by extension: PLY, OBJ, legacy VTK or binary STL. */
+struct MeshWriteOptions
+{
+  bool ply_ascii = false; ///< PLY as text; the default is binary little-endian
+};
+
+/** The format of an output file name (.ply, .obj, .vtk, .stl; any case). */
 bool
-saveMesh(const std::string& path, const pcl::PolygonMesh& mesh, std::string& error);
+meshFormatOf(const std::string& path, MeshFormat& format);
+
+/** The precision \a format writes a mesh of \a precision in (STL: float). */
+Precision
+writtenPrecision(MeshFormat format, Precision precision);
+
+/** How many coordinates are not floats (and so change in an STL file). */
+std::size_t
+countFloatRounded(const std::vector<double>& xyz);
+
+/** Writes \a mesh to \a out; false on a stream error. */
+bool
+writeMesh(std::ostream& out,
+          MeshFormat format,
+          const MeshData& mesh,
+          const MeshWriteOptions& options = MeshWriteOptions());
+
+/** Writes \a mesh to \a path in the format of its extension. */
+bool
+saveMesh(const std::string& path,
+         const MeshData& mesh,
+         const MeshWriteOptions& options,
+         std::string& error);
 
 } // namespace pcl_gamma_samples

@@ -4,20 +4,21 @@
  */
 // pcl_gamma_reconstruct [options] [INPUT OUTPUT]
 //
-// A closed mesh through every point of a cloud, with pcl::GammaConstriction.
+// A closed mesh through every point of a cloud, with the library's core
+// (pcl_gamma::reconstruct) on the file's own numbers: doubles stay doubles,
+// floats floats, and the mesh file holds exactly those (DESIGN §4).
 // Without arguments it reconstructs the bundled sample (test/data/bunny.pcd)
 // into bunny_mesh.ply in the working directory: the README's main job.
 // Exit status: 0 complete; 2 written but incomplete; 1 error (nothing written).
 
 #include "mesh_files.h"
+#include "point_files.h"
 
-#include <pcl_gamma/gamma_constriction.h>
-
-#include <pcl/console/print.h>
-#include <pcl/conversions.h>
+#include <pcl_gamma/reconstruction.h>
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -35,7 +36,11 @@ const char* const kUsage =
     "  tetrahedrization). Without INPUT and OUTPUT: the bundled sample\n"
     "  bunny.pcd -> bunny_mesh.ply in the working directory.\n"
     "  INPUT:  .pcd, .ply, .obj, or .xyz (x y z per line, # comments)\n"
-    "  OUTPUT: .ply, .obj, .vtk or .stl\n"
+    "  OUTPUT: .ply (binary little-endian), .obj, .vtk or .stl\n"
+    "  The mesh is computed on the file's own numbers and its vertices are\n"
+    "  written so that they read back bit for bit: double for text input and\n"
+    "  double fields, float for float fields. STL stores float32 only: a\n"
+    "  warning says how many coordinates it had to round.\n"
     "options:\n"
     "  -c VALUE              gamma-graph parameter in [-1, 0] (default 0: Delaunay;\n"
     "                        c < 0 adds gamma(c) tetrahedra where the carving locks)\n"
@@ -44,6 +49,7 @@ const char* const kUsage =
     "  --augment-step STEP   the step of c when retrying, in (0, 1] (default 0.1)\n"
     "  --continue THRESHOLD  after completion, remove two-face cells with key below\n"
     "                        THRESHOLD (default: off)\n"
+    "  --ascii               write PLY as text instead of binary little-endian\n"
     "  --stats FILE.json     write the statistics as one JSON object\n"
     "  --progress            stage and percent on stderr (default when a terminal)\n"
     "  --quiet               no summary, no warnings (errors are still printed)\n"
@@ -59,6 +65,7 @@ struct Options
   double continuation = -HUGE_VAL;
   bool progress = false;
   bool quiet = false;
+  bool ply_ascii = false;
 };
 
 int
@@ -115,6 +122,8 @@ parse(int argc, char** argv, Options& o)
       if (!v || !parseDouble(v, o.augment_step) || !(o.augment_step > 0.0 && o.augment_step <= 1.0))
         return usageError("--augment-step needs a number in (0, 1]");
     }
+    else if (a == "--ascii")
+      o.ply_ascii = true;
     else if (a == "--progress")
       o.progress = true;
     else if (a == "--quiet")
@@ -140,12 +149,22 @@ parse(int argc, char** argv, Options& o)
   return -1;
 }
 
-std::string
-jsonStats(const pcl::GammaConstriction<pcl::PointXYZ>::Status& s,
-          std::size_t triangles,
-          double load,
-          double total)
+/** What the program did: the core's status, in terms of the file's points. */
+struct Run
 {
+  pcl_gamma::ReconstructionStatus status;
+  std::size_t points = 0; ///< points in the file
+  std::size_t skipped_nonfinite = 0;
+  std::vector<std::size_t> inside; ///< file indices left inside
+  pcl_gamma_samples::Precision precision = pcl_gamma_samples::Precision::Float64;
+  pcl_gamma_samples::Precision written = pcl_gamma_samples::Precision::Float64;
+  std::size_t float_rounded = 0; ///< coordinates an STL file had to round
+};
+
+std::string
+jsonStats(const Run& run, std::size_t triangles, double load, double total)
+{
+  const pcl_gamma::ReconstructionStatus& s = run.status;
   std::string j = "{";
   auto field = [&](const std::string& name, const std::string& value) {
     if (j.size() > 1)
@@ -157,20 +176,24 @@ jsonStats(const pcl::GammaConstriction<pcl::PointXYZ>::Status& s,
     std::snprintf(b, sizeof b, "%.6g", x);
     return std::string(b);
   };
-  field("points", std::to_string(s.points));
+  auto text = [](const char* x) { return "\"" + std::string(x) + "\""; };
+  field("points", std::to_string(run.points));
   field("unique_points", std::to_string(s.unique_points));
-  field("skipped_nonfinite", std::to_string(s.skipped_nonfinite));
+  field("skipped_nonfinite", std::to_string(run.skipped_nonfinite));
   field("duplicates_merged", std::to_string(s.duplicates_merged));
   field("triangles", std::to_string(triangles));
   field("complete", s.complete() ? "true" : "false");
-  field("missed", std::to_string(s.inside.size()));
+  field("missed", std::to_string(run.inside.size()));
   std::string list = "[";
   const std::size_t cap = 1000; // a cloud can leave many points inside
-  for (std::size_t i = 0; i < s.inside.size() && i < cap; ++i)
-    list += (i ? "," : "") + std::to_string(s.inside[i]);
+  for (std::size_t i = 0; i < run.inside.size() && i < cap; ++i)
+    list += (i ? "," : "") + std::to_string(run.inside[i]);
   field("missed_indices", list + "]");
   field("c_used", num(s.c_used));
   field("cells_removed_gamma", std::to_string(s.cells_removed_gamma));
+  field("precision", text(pcl_gamma_samples::precisionName(run.precision)));
+  field("written_precision", text(pcl_gamma_samples::precisionName(run.written)));
+  field("coordinates_rounded", std::to_string(run.float_rounded));
   field("seconds",
         "{\"load\":" + num(load) + ",\"delaunay\":" + num(s.seconds_delaunay) +
             ",\"constriction\":" + num(s.seconds_constriction) +
@@ -178,58 +201,110 @@ jsonStats(const pcl::GammaConstriction<pcl::PointXYZ>::Status& s,
   return j + "}\n";
 }
 
+/** The mesh in the file's numbers: its vertices are the points the
+ * triangles use, in file order (non-finite points, duplicates and points
+ * left inside are not vertices). */
+pcl_gamma_samples::MeshData
+meshOf(const pcl_gamma_samples::PointSet& points,
+       const std::vector<std::size_t>& map,
+       const pcl_gamma::Reconstruction& r,
+       pcl_gamma_samples::Precision precision)
+{
+  std::vector<std::uint32_t> vertex(points.size(), UINT32_MAX);
+  for (const auto& t : r.triangles)
+    for (const std::uint32_t k : t)
+      vertex[map[k]] = 0;
+  pcl_gamma_samples::MeshData mesh;
+  mesh.precision = precision;
+  std::uint32_t next = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (vertex[i] == 0) {
+      vertex[i] = next++;
+      mesh.xyz.insert(mesh.xyz.end(), &points.xyz[3 * i], &points.xyz[3 * i] + 3);
+    }
+  mesh.triangles.reserve(r.triangles.size());
+  for (const auto& t : r.triangles)
+    mesh.triangles.push_back({vertex[map[t[0]]], vertex[map[t[1]]], vertex[map[t[2]]]});
+  return mesh;
+}
+
 } // namespace
 
 int
 main(int argc, char** argv)
 {
+  using pcl_gamma_samples::Precision;
   Options o;
   const int parsed = parse(argc, argv, o);
   if (parsed >= 0)
     return parsed;
-  if (o.quiet)
-    pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
 
   using Clock = std::chrono::steady_clock;
   const Clock::time_point t0 = Clock::now();
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-  std::string error;
-  if (!pcl_gamma_samples::loadCloud(o.input, *cloud, error)) {
-    std::fprintf(stderr, "pcl_gamma_reconstruct: %s\n", error.c_str());
-    return 1;
-  }
-  if (!pcl_gamma_samples::isMeshExtension(o.output)) {
+  pcl_gamma_samples::MeshFormat format;
+  if (!pcl_gamma_samples::meshFormatOf(o.output, format)) {
     std::fprintf(stderr,
                  "pcl_gamma_reconstruct: unknown output extension of '%s' (expected .ply, "
                  ".obj, .vtk or .stl)\n",
                  o.output.c_str());
     return 1;
   }
+  pcl_gamma_samples::PointSet points;
+  std::string error;
+  if (!pcl_gamma_samples::readPoints(o.input, points, error)) {
+    std::fprintf(stderr, "pcl_gamma_reconstruct: %s\n", error.c_str());
+    return 1;
+  }
   const double load = std::chrono::duration<double>(Clock::now() - t0).count();
 
-  pcl::GammaConstriction<pcl::PointXYZ> gc;
-  gc.setInputCloud(cloud);
-  gc.setGammaC(o.c);
-  gc.setAutoAugment(o.auto_augment);
-  gc.setAugmentationStep(o.augment_step);
-  gc.setContinuationThreshold(o.continuation);
+  // The finite points; map[k] is the file index of the k-th one.
+  Run run;
+  run.points = points.size();
+  run.precision = points.precision;
+  run.written = pcl_gamma_samples::writtenPrecision(format, points.precision);
+  std::vector<double> finite;
+  std::vector<std::size_t> map;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double* p = &points.xyz[3 * i];
+    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])) {
+      finite.insert(finite.end(), p, p + 3);
+      map.push_back(i);
+    }
+  }
+  run.skipped_nonfinite = points.size() - map.size();
+
+  pcl_gamma::ReconstructionOptions options;
+  options.gamma_c = o.c;
+  options.auto_augment = o.auto_augment;
+  options.augmentation_step = o.augment_step;
+  options.continuation_threshold = o.continuation;
   if (o.progress)
-    gc.setProgressCallback([](const std::string& stage, double fraction) {
+    options.progress = [](const std::string& stage, double fraction) {
       std::fprintf(stderr, "\r%s: %3.0f%%", stage.c_str(), 100.0 * fraction);
       if (fraction >= 1.0)
         std::fputc('\n', stderr);
       return true;
-    });
-  pcl::PolygonMesh mesh;
-  gc.reconstruct(mesh);
-  const auto& status = gc.getStatus();
+    };
+  const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(finite.data(), map.size(), options);
+  run.status = r.status;
+  for (const std::uint32_t k : r.status.inside)
+    run.inside.push_back(map[k]);
   using Code = pcl_gamma::ReconstructionStatus::Code;
-  if (status.code == Code::BadInput || status.code == Code::Cancelled) {
-    std::fprintf(
-        stderr, "pcl_gamma_reconstruct: %s: %s\n", o.input.c_str(), status.message.c_str());
+  if (r.status.code == Code::BadInput || r.status.code == Code::Cancelled) {
+    std::string message = r.status.message;
+    if (run.skipped_nonfinite > 0)
+      message += " (" + std::to_string(run.skipped_nonfinite) +
+                 " points with NaN or infinite coordinates were skipped)";
+    std::fprintf(stderr, "pcl_gamma_reconstruct: %s: %s\n", o.input.c_str(), message.c_str());
     return 1;
   }
-  if (!pcl_gamma_samples::saveMesh(o.output, mesh, error)) {
+
+  const pcl_gamma_samples::MeshData mesh = meshOf(points, map, r, points.precision);
+  if (format == pcl_gamma_samples::MeshFormat::Stl)
+    run.float_rounded = pcl_gamma_samples::countFloatRounded(mesh.xyz);
+  pcl_gamma_samples::MeshWriteOptions write_options;
+  write_options.ply_ascii = o.ply_ascii;
+  if (!pcl_gamma_samples::saveMesh(o.output, mesh, write_options, error)) {
     std::remove(o.output.c_str());
     std::fprintf(stderr, "pcl_gamma_reconstruct: %s\n", error.c_str());
     return 1;
@@ -237,21 +312,26 @@ main(int argc, char** argv)
   const double total = std::chrono::duration<double>(Clock::now() - t0).count();
   if (!o.stats.empty()) {
     std::FILE* f = std::fopen(o.stats.c_str(), "w");
-    const std::string json = jsonStats(status, mesh.polygons.size(), load, total);
-    if (!f || std::fputs(json.c_str(), f) < 0 || std::fclose(f) != 0) {
+    const std::string json = jsonStats(run, mesh.triangles.size(), load, total);
+    const bool written = f && std::fputs(json.c_str(), f) >= 0;
+    if (f && std::fclose(f) != 0)
+      f = nullptr;
+    if (!written || !f) {
       std::remove(o.output.c_str());
       std::fprintf(stderr, "pcl_gamma_reconstruct: cannot write '%s'\n", o.stats.c_str());
       return 1;
     }
   }
+  const pcl_gamma::ReconstructionStatus& status = r.status;
   if (!o.quiet) {
-    std::printf("%s: %zu points (%zu non-finite skipped, %zu duplicates merged) -> %zu "
-                "triangles, %s; Delaunay %.3f s, constriction %.3f s\n",
+    std::printf("%s: %zu points of %s precision (%zu non-finite skipped, %zu duplicates "
+                "merged) -> %zu triangles, %s; Delaunay %.3f s, constriction %.3f s\n",
                 o.input.c_str(),
-                status.points,
-                status.skipped_nonfinite,
+                run.points,
+                pcl_gamma_samples::precisionName(run.precision),
+                run.skipped_nonfinite,
                 status.duplicates_merged,
-                mesh.polygons.size(),
+                mesh.triangles.size(),
                 status.complete() ? "complete: every point is on the mesh" : "INCOMPLETE",
                 status.seconds_delaunay,
                 status.seconds_constriction);
@@ -261,17 +341,25 @@ main(int argc, char** argv)
                   status.cells_removed_gamma,
                   status.c_used,
                   status.seconds_augmentation);
-    std::printf("wrote %s (view it with: pcl_viewer %s, from Debian's pcl-tools, or any mesh "
-                "viewer)\n",
+    std::printf("wrote %s with %s coordinates (view it with: pcl_viewer %s, from Debian's "
+                "pcl-tools, or any mesh viewer)\n",
                 o.output.c_str(),
+                pcl_gamma_samples::precisionName(run.written),
                 o.output.c_str());
+    if (run.float_rounded > 0)
+      std::fprintf(stderr,
+                   "pcl_gamma_reconstruct: warning: STL stores float32: %zu of the %zu "
+                   "coordinates were rounded, so the file's vertices are not the input points "
+                   "(and may coincide or fold); write .ply, .obj or .vtk to keep them\n",
+                   run.float_rounded,
+                   mesh.xyz.size());
   }
   if (!status.complete()) {
     if (!o.quiet)
       std::fprintf(stderr,
                    "pcl_gamma_reconstruct: warning: %zu points were left inside the mesh "
                    "(the constriction locked: %s)\n",
-                   status.inside.size(),
+                   run.inside.size(),
                    status.message.c_str());
     return 2;
   }

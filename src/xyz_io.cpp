@@ -23,6 +23,13 @@ readXyz(const std::string& path, std::vector<double>& xyz, std::string* error)
       *error = "cannot open '" + path + "'";
     return false;
   }
+  return readXyz(in, path, xyz, error);
+}
+
+bool
+readXyz(std::istream& in, const std::string& path, std::vector<double>& xyz, std::string* error)
+{
+  xyz.clear();
   std::string line;
   std::size_t line_no = 0;
   while (std::getline(in, line)) {

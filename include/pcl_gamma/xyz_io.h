@@ -4,6 +4,7 @@
  */
 #pragma once
 
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,13 @@ namespace pcl_gamma
  */
 bool
 readXyz(const std::string& path, std::vector<double>& xyz, std::string* error = nullptr);
+
+/** \brief The same from a stream; \a name stands for the file in messages. */
+bool
+readXyz(std::istream& in,
+        const std::string& name,
+        std::vector<double>& xyz,
+        std::string* error = nullptr);
 
 /** \brief Write points as "x y z" lines with 17 significant digits, so that
  * reading the file back gives the same doubles. */
