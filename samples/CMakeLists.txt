@@ -2,6 +2,7 @@
 # its tests and the fuzz targets. pcl_io only for its LZF decoder.
 add_library(pcl_gamma_files STATIC
   point_files.cpp
+  file_reconstruction.cpp
   read_pcd.cpp
   read_ply.cpp
   scalars.cpp

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -32,17 +33,19 @@ toFloat(double v)
   return static_cast<float>(v);
 }
 
-/** Shortest round-trip formatting is not in C++17's <cstdio>: max_digits10
- * digits (%.9g of a float, %.17g of a double) read back to the same value. */
+/** The shortest decimal that reads back to the same value (std::to_chars;
+ * at most max_digits10 digits: 9 for a float, 17 for a double). \a typed:
+ * the file declares the type, so a float may be written as a float; OBJ
+ * declares none, and its readers parse doubles, so there a float is written
+ * as the double it widens to. */
 std::string
-number(double v, Precision p)
+number(double v, Precision p, bool typed = true)
 {
-  char b[40];
-  if (p == Precision::Float32)
-    std::snprintf(b, sizeof b, "%.9g", static_cast<double>(toFloat(v)));
-  else
-    std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
+  char b[64];
+  const std::to_chars_result r = p == Precision::Float32 && typed
+                                     ? std::to_chars(b, b + sizeof b, toFloat(v))
+                                     : std::to_chars(b, b + sizeof b, v);
+  return std::string(b, r.ptr);
 }
 
 template <typename T>
@@ -97,8 +100,9 @@ writeObj(std::ostream& out, const MeshData& m)
 {
   out << "# pcl_gamma: a closed mesh through every input point\n";
   for (std::size_t i = 0; i + 2 < m.xyz.size(); i += 3)
-    out << "v " << number(m.xyz[i], m.precision) << ' ' << number(m.xyz[i + 1], m.precision)
-        << ' ' << number(m.xyz[i + 2], m.precision) << '\n';
+    out << "v " << number(m.xyz[i], m.precision, false) << ' '
+        << number(m.xyz[i + 1], m.precision, false) << ' '
+        << number(m.xyz[i + 2], m.precision, false) << '\n';
   for (const auto& t : m.triangles)
     out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
 }

@@ -6,9 +6,9 @@
 
 // Writing meshes for the command-line programs, so that every vertex reads
 // back as the number it was computed on (DESIGN §4): PLY with float or double
-// properties, OBJ and VTK with max_digits10 digits (9 for float, 17 for
-// double). STL stores float32 by its format; countFloatRounded() says what
-// that loses.
+// properties, OBJ and VTK with the shortest decimals that read back exactly
+// (at most max_digits10 digits: 9 for float, 17 for double). STL stores
+// float32 by its format; countFloatRounded() says what that loses.
 
 #include "point_files.h"
 

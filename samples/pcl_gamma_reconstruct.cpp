@@ -11,14 +11,10 @@
 // into bunny_mesh.ply in the working directory: the README's main job.
 // Exit status: 0 complete; 2 written but incomplete; 1 error (nothing written).
 
-#include "mesh_files.h"
-#include "point_files.h"
-
-#include <pcl_gamma/reconstruction.h>
+#include "file_reconstruction.h"
 
 #include <unistd.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -149,22 +145,22 @@ parse(int argc, char** argv, Options& o)
   return -1;
 }
 
-/** What the program did: the core's status, in terms of the file's points. */
+/** What the program did, beside the reconstruction. */
 struct Run
 {
-  pcl_gamma::ReconstructionStatus status;
   std::size_t points = 0; ///< points in the file
-  std::size_t skipped_nonfinite = 0;
-  std::vector<std::size_t> inside; ///< file indices left inside
   pcl_gamma_samples::Precision precision = pcl_gamma_samples::Precision::Float64;
   pcl_gamma_samples::Precision written = pcl_gamma_samples::Precision::Float64;
   std::size_t float_rounded = 0; ///< coordinates an STL file had to round
 };
 
 std::string
-jsonStats(const Run& run, std::size_t triangles, double load, double total)
+jsonStats(const Run& run,
+          const pcl_gamma_samples::FileReconstruction& f,
+          double load,
+          double total)
 {
-  const pcl_gamma::ReconstructionStatus& s = run.status;
+  const pcl_gamma::ReconstructionStatus& s = f.status;
   std::string j = "{";
   auto field = [&](const std::string& name, const std::string& value) {
     if (j.size() > 1)
@@ -179,15 +175,15 @@ jsonStats(const Run& run, std::size_t triangles, double load, double total)
   auto text = [](const char* x) { return "\"" + std::string(x) + "\""; };
   field("points", std::to_string(run.points));
   field("unique_points", std::to_string(s.unique_points));
-  field("skipped_nonfinite", std::to_string(run.skipped_nonfinite));
+  field("skipped_nonfinite", std::to_string(f.skipped_nonfinite));
   field("duplicates_merged", std::to_string(s.duplicates_merged));
-  field("triangles", std::to_string(triangles));
+  field("triangles", std::to_string(f.mesh.triangles.size()));
   field("complete", s.complete() ? "true" : "false");
-  field("missed", std::to_string(run.inside.size()));
+  field("missed", std::to_string(f.inside.size()));
   std::string list = "[";
   const std::size_t cap = 1000; // a cloud can leave many points inside
-  for (std::size_t i = 0; i < run.inside.size() && i < cap; ++i)
-    list += (i ? "," : "") + std::to_string(run.inside[i]);
+  for (std::size_t i = 0; i < f.inside.size() && i < cap; ++i)
+    list += (i ? "," : "") + std::to_string(f.inside[i]);
   field("missed_indices", list + "]");
   field("c_used", num(s.c_used));
   field("cells_removed_gamma", std::to_string(s.cells_removed_gamma));
@@ -199,33 +195,6 @@ jsonStats(const Run& run, std::size_t triangles, double load, double total)
             ",\"constriction\":" + num(s.seconds_constriction) +
             ",\"augmentation\":" + num(s.seconds_augmentation) + ",\"total\":" + num(total) + "}");
   return j + "}\n";
-}
-
-/** The mesh in the file's numbers: its vertices are the points the
- * triangles use, in file order (non-finite points, duplicates and points
- * left inside are not vertices). */
-pcl_gamma_samples::MeshData
-meshOf(const pcl_gamma_samples::PointSet& points,
-       const std::vector<std::size_t>& map,
-       const pcl_gamma::Reconstruction& r,
-       pcl_gamma_samples::Precision precision)
-{
-  std::vector<std::uint32_t> vertex(points.size(), UINT32_MAX);
-  for (const auto& t : r.triangles)
-    for (const std::uint32_t k : t)
-      vertex[map[k]] = 0;
-  pcl_gamma_samples::MeshData mesh;
-  mesh.precision = precision;
-  std::uint32_t next = 0;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (vertex[i] == 0) {
-      vertex[i] = next++;
-      mesh.xyz.insert(mesh.xyz.end(), &points.xyz[3 * i], &points.xyz[3 * i] + 3);
-    }
-  mesh.triangles.reserve(r.triangles.size());
-  for (const auto& t : r.triangles)
-    mesh.triangles.push_back({vertex[map[t[0]]], vertex[map[t[1]]], vertex[map[t[2]]]});
-  return mesh;
 }
 
 } // namespace
@@ -257,21 +226,10 @@ main(int argc, char** argv)
   }
   const double load = std::chrono::duration<double>(Clock::now() - t0).count();
 
-  // The finite points; map[k] is the file index of the k-th one.
   Run run;
   run.points = points.size();
   run.precision = points.precision;
   run.written = pcl_gamma_samples::writtenPrecision(format, points.precision);
-  std::vector<double> finite;
-  std::vector<std::size_t> map;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const double* p = &points.xyz[3 * i];
-    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])) {
-      finite.insert(finite.end(), p, p + 3);
-      map.push_back(i);
-    }
-  }
-  run.skipped_nonfinite = points.size() - map.size();
 
   pcl_gamma::ReconstructionOptions options;
   options.gamma_c = o.c;
@@ -285,21 +243,19 @@ main(int argc, char** argv)
         std::fputc('\n', stderr);
       return true;
     };
-  const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(finite.data(), map.size(), options);
-  run.status = r.status;
-  for (const std::uint32_t k : r.status.inside)
-    run.inside.push_back(map[k]);
+  const pcl_gamma_samples::FileReconstruction f =
+      pcl_gamma_samples::reconstructPoints(points, options);
   using Code = pcl_gamma::ReconstructionStatus::Code;
-  if (r.status.code == Code::BadInput || r.status.code == Code::Cancelled) {
-    std::string message = r.status.message;
-    if (run.skipped_nonfinite > 0)
-      message += " (" + std::to_string(run.skipped_nonfinite) +
+  if (f.status.code == Code::BadInput || f.status.code == Code::Cancelled) {
+    std::string message = f.status.message;
+    if (f.skipped_nonfinite > 0)
+      message += " (" + std::to_string(f.skipped_nonfinite) +
                  " points with NaN or infinite coordinates were skipped)";
     std::fprintf(stderr, "pcl_gamma_reconstruct: %s: %s\n", o.input.c_str(), message.c_str());
     return 1;
   }
 
-  const pcl_gamma_samples::MeshData mesh = meshOf(points, map, r, points.precision);
+  const pcl_gamma_samples::MeshData& mesh = f.mesh;
   if (format == pcl_gamma_samples::MeshFormat::Stl)
     run.float_rounded = pcl_gamma_samples::countFloatRounded(mesh.xyz);
   pcl_gamma_samples::MeshWriteOptions write_options;
@@ -311,25 +267,24 @@ main(int argc, char** argv)
   }
   const double total = std::chrono::duration<double>(Clock::now() - t0).count();
   if (!o.stats.empty()) {
-    std::FILE* f = std::fopen(o.stats.c_str(), "w");
-    const std::string json = jsonStats(run, mesh.triangles.size(), load, total);
-    const bool written = f && std::fputs(json.c_str(), f) >= 0;
-    if (f && std::fclose(f) != 0)
-      f = nullptr;
-    if (!written || !f) {
+    std::FILE* file = std::fopen(o.stats.c_str(), "w");
+    const std::string json = jsonStats(run, f, load, total);
+    const bool written = file && std::fputs(json.c_str(), file) >= 0;
+    const bool closed = file && std::fclose(file) == 0;
+    if (!written || !closed) {
       std::remove(o.output.c_str());
       std::fprintf(stderr, "pcl_gamma_reconstruct: cannot write '%s'\n", o.stats.c_str());
       return 1;
     }
   }
-  const pcl_gamma::ReconstructionStatus& status = r.status;
+  const pcl_gamma::ReconstructionStatus& status = f.status;
   if (!o.quiet) {
     std::printf("%s: %zu points of %s precision (%zu non-finite skipped, %zu duplicates "
                 "merged) -> %zu triangles, %s; Delaunay %.3f s, constriction %.3f s\n",
                 o.input.c_str(),
                 run.points,
                 pcl_gamma_samples::precisionName(run.precision),
-                run.skipped_nonfinite,
+                f.skipped_nonfinite,
                 status.duplicates_merged,
                 mesh.triangles.size(),
                 status.complete() ? "complete: every point is on the mesh" : "INCOMPLETE",
@@ -359,7 +314,7 @@ main(int argc, char** argv)
       std::fprintf(stderr,
                    "pcl_gamma_reconstruct: warning: %zu points were left inside the mesh "
                    "(the constriction locked: %s)\n",
-                   run.inside.size(),
+                   f.inside.size(),
                    status.message.c_str());
     return 2;
   }

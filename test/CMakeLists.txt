@@ -41,6 +41,17 @@ if(PCL_GAMMA_BUILD_SAMPLES)
   target_compile_definitions(test_program PRIVATE
     PCL_GAMMA_PROGRAM="$<TARGET_FILE:pcl_gamma_reconstruct>")
   add_dependencies(test_program pcl_gamma_reconstruct)
+
+  # The readers and writers of samples/ on their own (PCL's writers make
+  # some of the inputs, so they are not checked against themselves).
+  pcl_gamma_add_gtest(test_point_files test_point_files.cpp)
+  target_link_libraries(test_point_files PRIVATE pcl_gamma_files ${PCL_IO_LIBRARIES})
+
+  # The program's files read back by this directory's own readers.
+  pcl_gamma_add_gtest(test_exact_io test_exact_io.cpp mesh_file_reader.cpp hamilton_validator.cpp)
+  target_compile_definitions(test_exact_io PRIVATE
+    PCL_GAMMA_PROGRAM="$<TARGET_FILE:pcl_gamma_reconstruct>")
+  add_dependencies(test_exact_io pcl_gamma_reconstruct)
 endif()
 
 # The renderer draws the main job's mesh (a PNG comes out).

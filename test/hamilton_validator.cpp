@@ -4,10 +4,13 @@
  */
 #include "hamilton_validator.h"
 
+#include "cpp_int.h"
+
 #include <pcl_gamma/predicates.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <queue>
 #include <set>
@@ -174,6 +177,67 @@ trianglesIntersect(const Geometry& g, const Triangle& s, const Triangle& t)
   return true; // the same three vertices twice
 }
 
+/** The sign of six times the signed volume of a closed mesh, the sum of
+ * det(a, b, c) over its triangles: long double with an error bound first,
+ * exact big integers when that cannot decide (coordinates of very different
+ * magnitudes, e.g. 1e283 beside 1e-158, or a volume near zero). */
+int
+volumeSign(const std::vector<double>& xyz, const std::vector<Triangle>& triangles)
+{
+  using L = long double;
+  L sum = 0.0L, magnitude = 0.0L;
+  for (const Triangle& t : triangles) {
+    const double* a = &xyz[3 * std::size_t(t[0])];
+    const double* b = &xyz[3 * std::size_t(t[1])];
+    const double* c = &xyz[3 * std::size_t(t[2])];
+    const L terms[6] = {L(a[0]) * b[1] * c[2],
+                        -L(a[0]) * b[2] * c[1],
+                        -L(a[1]) * b[0] * c[2],
+                        L(a[1]) * b[2] * c[0],
+                        L(a[2]) * b[0] * c[1],
+                        -L(a[2]) * b[1] * c[0]};
+    for (const L x : terms) {
+      sum += x;
+      magnitude += std::fabs(x);
+    }
+  }
+  // Each product and each addition rounds by at most eps relative, so the
+  // sum of n terms errs by at most (n + 2) * eps * magnitude (a loose
+  // bound); tiny magnitudes may have underflowed and are not trusted.
+  const L eps = std::numeric_limits<L>::epsilon();
+  const L bound = (6.0L * L(triangles.size()) + 4.0L) * eps * magnitude;
+  if (std::isfinite(sum) && std::isfinite(bound) && std::fabs(sum) > bound &&
+      magnitude > 1e4L * std::numeric_limits<L>::min())
+    return sum > 0 ? 1 : -1;
+  // Exact: every double is m * 2^e with an integer m; scale all by 2^-emin.
+  using boost::multiprecision::cpp_int;
+  int emin = std::numeric_limits<int>::max();
+  for (const double v : xyz)
+    if (v != 0.0) {
+      int e = 0;
+      std::frexp(v, &e);
+      emin = std::min(emin, e - 53);
+    }
+  if (emin == std::numeric_limits<int>::max())
+    return 0;
+  std::vector<cpp_int> m(xyz.size());
+  for (std::size_t i = 0; i < xyz.size(); ++i) {
+    int e = 0;
+    const double f = std::frexp(xyz[i], &e);
+    const auto mantissa = static_cast<long long>(std::ldexp(f, 53)); // exact: 53 bits
+    m[i] = cpp_int(mantissa) << (e - 53 - emin);
+  }
+  cpp_int total = 0;
+  for (const Triangle& t : triangles) {
+    const cpp_int* a = &m[3 * std::size_t(t[0])];
+    const cpp_int* b = &m[3 * std::size_t(t[1])];
+    const cpp_int* c = &m[3 * std::size_t(t[2])];
+    total += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+             a[2] * (b[0] * c[1] - b[1] * c[0]);
+  }
+  return total > 0 ? 1 : total < 0 ? -1 : 0;
+}
+
 } // namespace
 
 bool
@@ -334,22 +398,8 @@ isHamiltonPolyhedron(const std::vector<double>& xyz,
                           static_cast<long long>(triangles.size());
   if (euler != 2)
     return fail("Euler characteristic " + std::to_string(euler));
-  // Outward orientation: positive signed volume (relative to the centroid).
-  double centre[3] = {0, 0, 0};
-  for (std::uint32_t v : expected)
-    for (int j = 0; j < 3; ++j)
-      centre[j] += xyz[3 * std::size_t(v) + j] / double(nv);
-  double six_volume = 0.0;
-  for (const Triangle& t : triangles) {
-    double r[3][3];
-    for (int k = 0; k < 3; ++k)
-      for (int j = 0; j < 3; ++j)
-        r[k][j] = xyz[3 * std::size_t(t[k]) + j] - centre[j];
-    six_volume += r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) -
-                  r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0]) +
-                  r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
-  }
-  if (!(six_volume > 0.0))
+  // Outward orientation: positive signed volume.
+  if (volumeSign(xyz, triangles) <= 0)
     return fail("signed volume is not positive: normals point inwards");
   return hasNoSelfIntersection(xyz, triangles, why);
 }

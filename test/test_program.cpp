@@ -6,10 +6,7 @@
 // format, the stats file, and bad files and options (exit 1, a message, no
 // output left behind).
 
-#include <gtest/gtest.h>
-
-#include <sys/wait.h>
-#include <unistd.h>
+#include "run_program.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -20,31 +17,20 @@
 namespace
 {
 
+using pcl_gamma_test::readAll;
 const std::string kProgram = PCL_GAMMA_PROGRAM;
 const std::string kData = PCL_GAMMA_TEST_DATA_DIR;
 
-/** A file name of this test process alone (CTest runs tests in parallel). */
 std::string
 tmp(const std::string& name)
 {
-  return std::string(::testing::TempDir()) + "pcl_gamma_program_" + std::to_string(getpid()) + "_" +
-         name;
+  return pcl_gamma_test::tmpPath(name);
 }
 
-/** Runs the program with \a args; returns its exit status, stderr in \a err. */
 int
 run(const std::string& args, std::string* err = nullptr)
 {
-  const std::string errfile = tmp("stderr.txt");
-  const std::string cmd = kProgram + " " + args + " > /dev/null 2> " + errfile;
-  const int rc = std::system(cmd.c_str());
-  if (err) {
-    std::ifstream in(errfile);
-    std::stringstream s;
-    s << in.rdbuf();
-    *err = s.str();
-  }
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  return pcl_gamma_test::runProgram(args, err);
 }
 
 bool
@@ -157,15 +143,6 @@ TEST(Program, BadOptionsFailCleanly)
   EXPECT_EQ(run("--augment-step 0 " + kData + "/bunny.pcd " + tmp("x.ply"), &err), 1);
   EXPECT_NE(err.find("(0, 1]"), std::string::npos) << err;
   EXPECT_EQ(run("--help", &err), 0);
-}
-
-std::string
-readAll(const std::string& path)
-{
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // A cloud on which the Delaunay carving locks: exit 0 with the augmentation

@@ -1,0 +1,51 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include "file_reconstruction.h"
+
+#include <cmath>
+#include <cstdint>
+
+namespace pcl_gamma_samples
+{
+
+FileReconstruction
+reconstructPoints(const PointSet& points, const pcl_gamma::ReconstructionOptions& options)
+{
+  FileReconstruction out;
+  // The finite points; map[k] is the file index of the k-th one.
+  std::vector<double> finite;
+  std::vector<std::size_t> map;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double* p = &points.xyz[3 * i];
+    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])) {
+      finite.insert(finite.end(), p, p + 3);
+      map.push_back(i);
+    }
+  }
+  out.skipped_nonfinite = points.size() - map.size();
+  const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(finite.data(), map.size(), options);
+  out.status = r.status;
+  for (const std::uint32_t k : r.status.inside)
+    out.inside.push_back(map[k]);
+
+  std::vector<std::uint32_t> vertex(points.size(), UINT32_MAX);
+  for (const auto& t : r.triangles)
+    for (const std::uint32_t k : t)
+      vertex[map[k]] = 0;
+  MeshData& mesh = out.mesh;
+  mesh.precision = points.precision;
+  std::uint32_t next = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (vertex[i] == 0) {
+      vertex[i] = next++;
+      mesh.xyz.insert(mesh.xyz.end(), &points.xyz[3 * i], &points.xyz[3 * i] + 3);
+    }
+  mesh.triangles.reserve(r.triangles.size());
+  for (const auto& t : r.triangles)
+    mesh.triangles.push_back({vertex[map[t[0]]], vertex[map[t[1]]], vertex[map[t[2]]]});
+  return out;
+}
+
+} // namespace pcl_gamma_samples
