@@ -4,9 +4,10 @@
 #
 # render_ply.py MESH.ply OUT.png [YAW]
 #
-# A dependency-free look at an ASCII PLY triangle mesh (as pcl_gamma_reconstruct
-# writes it): orthographic view, z-buffer, flat shading. Faces whose outward
-# normal points away from the viewer but are still visible are drawn red, so
+# A dependency-free look at a PLY triangle mesh, ASCII or binary little-endian
+# (as pcl_gamma_reconstruct writes it): orthographic view, z-buffer, flat
+# shading. Faces whose outward normal points away from the viewer but are
+# still visible are drawn red, so
 # a wrongly oriented or non-closed mesh shows at a glance. Pure Python: slow
 # beyond ~20k triangles, meant for a quick check, not for figures.
 import math
@@ -17,17 +18,33 @@ import zlib
 if len(sys.argv) < 3:
     sys.exit('usage: render_ply.py MESH.ply OUT.png [YAW]')
 path, out = sys.argv[1], sys.argv[2]
-lines = open(path).read().split('\n')
-i = 0
-nv = nf = 0
-while not lines[i].startswith('end_header'):
-    t = lines[i].split()
-    if t[:2] == ['element', 'vertex']: nv = int(t[2])
-    if t[:2] == ['element', 'face']: nf = int(t[2])
-    i += 1
-i += 1
-V = [tuple(map(float, lines[i + k].split()[:3])) for k in range(nv)]; i += nv
-F = [tuple(map(int, lines[i + k].split()[1:4])) for k in range(nf)]
+data = open(path, 'rb').read()
+end = data.index(b'end_header') + len(b'end_header')
+end = data.index(b'\n', end) + 1
+fmt, nv, nf, props, elem = 'ascii', 0, 0, [], None
+for line in data[:end].decode('ascii', 'replace').splitlines():
+    t = line.split()
+    if t[:1] == ['format']: fmt = t[1]
+    if t[:1] == ['element']:
+        elem = t[1]
+        if elem == 'vertex': nv = int(t[2])
+        if elem == 'face': nf = int(t[2])
+    if t[:1] == ['property'] and elem == 'vertex': props.append(t[1])
+if fmt == 'ascii':
+    lines = data[end:].decode('ascii').split('\n')
+    V = [tuple(map(float, lines[k].split()[:3])) for k in range(nv)]
+    F = [tuple(map(int, lines[nv + k].split()[1:4])) for k in range(nf)]
+elif fmt == 'binary_little_endian':
+    # The program writes x y z (float or double) and faces as uchar 3 + 3 ints.
+    codes = {'float': 'f', 'float32': 'f', 'double': 'd', 'float64': 'd', 'uchar': 'B',
+             'uint8': 'B', 'int': 'i', 'int32': 'i'}
+    vfmt = '<' + ''.join(codes[p] for p in props)
+    vsize = struct.calcsize(vfmt)
+    V = [struct.unpack_from(vfmt, data, end + k * vsize)[:3] for k in range(nv)]
+    base = end + nv * vsize
+    F = [struct.unpack_from('<Biii', data, base + k * 13)[1:] for k in range(nf)]
+else:
+    sys.exit('render_ply.py: unsupported PLY format ' + fmt)
 cx = [sum(v[j] for v in V) / nv for j in range(3)]
 V = [tuple(v[j] - cx[j] for j in range(3)) for v in V]
 ext = max(max(abs(c) for c in v) for v in V)

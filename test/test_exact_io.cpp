@@ -17,6 +17,7 @@
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
+#include <pcl/io/ply_io.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -263,6 +264,32 @@ TEST(ExactIo, MapFramesAndMicrometres)
       expectExactRoundTrip(tmpPath("frame.pcd"), tmpPath("frame_f.ply"), single, "float");
     }
   }
+}
+
+// PCL itself (what pcl_viewer uses) reads the binary PLY: all triangles, and
+// for a double source double fields holding the same numbers.
+TEST(ExactIo, PclReadsTheBinaryPly)
+{
+  const double utm[3] = {512351.033320, 4123462.475170, 104.747320};
+  const std::vector<double> xyz = bumpySphere(300, utm, 1.0);
+  const std::string input = tmpPath("pcl_reads.xyz"), output = tmpPath("pcl_reads.ply");
+  ASSERT_TRUE(pcl_gamma::writeXyz(input, xyz));
+  ASSERT_EQ(runProgram(input + " " + output), 0);
+  pcl::PolygonMesh mesh;
+  ASSERT_EQ(pcl::io::loadPLYFile(output, mesh), 0);
+  EXPECT_EQ(mesh.polygons.size(), 2 * 300u - 4);
+  ASSERT_EQ(std::size_t(mesh.cloud.width) * mesh.cloud.height, 300u);
+  std::vector<double> read(xyz.size());
+  for (const auto& f : mesh.cloud.fields) {
+    if (f.name != "x" && f.name != "y" && f.name != "z")
+      continue;
+    ASSERT_EQ(f.datatype, pcl::PCLPointField::FLOAT64) << f.name;
+    for (std::size_t i = 0; i < 300; ++i)
+      std::memcpy(&read[3 * i + std::size_t(f.name[0] - 'x')],
+                  &mesh.cloud.data[i * mesh.cloud.point_step + f.offset],
+                  sizeof(double));
+  }
+  EXPECT_TRUE(sameBits(read, xyz));
 }
 
 // A finite 1e308 in .xyz is a point (it used to become inf through a float).

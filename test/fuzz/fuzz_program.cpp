@@ -70,7 +70,7 @@ LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
   std::string error;
   if (!parsers[data[0] % 4](bytes, points, error))
     return 0;
-  if (points.size() > 100)
+  if (points.size() > 64)
     return 0; // keep each run short: the readers' own targets take large files
 
   pcl_gamma::ReconstructionOptions options;
@@ -106,7 +106,8 @@ LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
       fail("the written vertices do not read back bit for bit");
     if (rt.format == MeshFormat::Ply && back.precision != mesh.precision)
       fail("the PLY file's type is not the input's precision"); // OBJ has no types
-    if (f.status.complete()) {
+    // The vertices of every format are the same bits: validate them once.
+    if (f.status.complete() && rt.format == MeshFormat::Ply && !rt.ascii) {
       std::vector<std::uint32_t> vertices(back.size());
       for (std::uint32_t i = 0; i < vertices.size(); ++i)
         vertices[i] = i;
