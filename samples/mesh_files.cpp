@@ -9,8 +9,8 @@
 #include "mesh_files.h"
 
 #include <algorithm>
-#include <cfloat>
 #include <cctype>
+#include <cfloat>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -183,9 +183,8 @@ writtenPrecision(MeshFormat format, Precision precision)
 std::size_t
 countFloatRounded(const std::vector<double>& xyz)
 {
-  return static_cast<std::size_t>(std::count_if(xyz.begin(), xyz.end(), [](double v) {
-    return static_cast<double>(toFloat(v)) != v;
-  }));
+  return static_cast<std::size_t>(std::count_if(
+      xyz.begin(), xyz.end(), [](double v) { return static_cast<double>(toFloat(v)) != v; }));
 }
 
 bool

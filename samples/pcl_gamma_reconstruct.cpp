@@ -155,10 +155,7 @@ struct Run
 };
 
 std::string
-jsonStats(const Run& run,
-          const pcl_gamma_samples::FileReconstruction& f,
-          double load,
-          double total)
+jsonStats(const Run& run, const pcl_gamma_samples::FileReconstruction& f, double load, double total)
 {
   const pcl_gamma::ReconstructionStatus& s = f.status;
   std::string j = "{";

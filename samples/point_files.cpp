@@ -6,6 +6,7 @@
 // PLY are in read_pcd.cpp and read_ply.cpp.
 
 #include "point_files.h"
+
 #include "scalars.h"
 
 #include <pcl_gamma/xyz_io.h>

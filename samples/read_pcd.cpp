@@ -93,7 +93,7 @@ struct PcdHeader
   std::vector<PcdField> fields;
   std::size_t width = 0, height = 1, points = 0;
   bool have_width = false, have_points = false;
-  std::string data;    // ascii, binary or binary_compressed
+  std::string data;      // ascii, binary or binary_compressed
   std::size_t start = 0; // first byte after the DATA line
 };
 
@@ -280,16 +280,16 @@ readBinary(const std::string& bytes,
 {
   const std::size_t stride = pointBytes(h), available = bytes.size() - h.start;
   if (h.points > available / stride) {
-    error = "the header says " + std::to_string(h.points) + " points of " +
-            std::to_string(stride) + " bytes, the data has " + std::to_string(available) +
-            " bytes";
+    error = "the header says " + std::to_string(h.points) + " points of " + std::to_string(stride) +
+            " bytes, the data has " + std::to_string(available) + " bytes";
     return false;
   }
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data()) + h.start;
   points.xyz.resize(3 * h.points);
   for (std::size_t i = 0; i < h.points; ++i)
     for (int k = 0; k < 3; ++k)
-      points.xyz[3 * i + k] = decodeScalar(data + i * stride + xyz[k]->offset, xyz[k]->scalar, false);
+      points.xyz[3 * i + k] =
+          decodeScalar(data + i * stride + xyz[k]->offset, xyz[k]->scalar, false);
   return true;
 }
 

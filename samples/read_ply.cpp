@@ -25,11 +25,21 @@ scalarNamed(const std::string& name, Scalar& s)
   {
     const char* name;
     Scalar scalar;
-  } kNames[] = {{"char", Scalar::Int8},     {"int8", Scalar::Int8},       {"uchar", Scalar::UInt8},
-                {"uint8", Scalar::UInt8},   {"short", Scalar::Int16},     {"int16", Scalar::Int16},
-                {"ushort", Scalar::UInt16}, {"uint16", Scalar::UInt16},   {"int", Scalar::Int32},
-                {"int32", Scalar::Int32},   {"uint", Scalar::UInt32},     {"uint32", Scalar::UInt32},
-                {"float", Scalar::Float32}, {"float32", Scalar::Float32}, {"double", Scalar::Float64},
+  } kNames[] = {{"char", Scalar::Int8},
+                {"int8", Scalar::Int8},
+                {"uchar", Scalar::UInt8},
+                {"uint8", Scalar::UInt8},
+                {"short", Scalar::Int16},
+                {"int16", Scalar::Int16},
+                {"ushort", Scalar::UInt16},
+                {"uint16", Scalar::UInt16},
+                {"int", Scalar::Int32},
+                {"int32", Scalar::Int32},
+                {"uint", Scalar::UInt32},
+                {"uint32", Scalar::UInt32},
+                {"float", Scalar::Float32},
+                {"float32", Scalar::Float32},
+                {"double", Scalar::Float64},
                 {"float64", Scalar::Float64}};
   for (const auto& n : kNames)
     if (name == n.name) {
@@ -160,9 +170,10 @@ class PlyValues
 {
 public:
   PlyValues(const std::string& bytes, const PlyHeader& h)
-      : bytes_(bytes), pos_(h.start), format_(h.format)
-  {
-  }
+  : bytes_(bytes)
+  , pos_(h.start)
+  , format_(h.format)
+  {}
 
   bool
   next(Scalar s, double& value)

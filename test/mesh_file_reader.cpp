@@ -77,7 +77,8 @@ readPly(const std::string& bytes, MeshFile& m, std::string& why)
         face_list = a + " " + b + " " + c + " " + d;
     }
   }
-  const std::string t = vertex_props.empty() ? "" : vertex_props[0].substr(0, vertex_props[0].find(' '));
+  const std::string t =
+      vertex_props.empty() ? "" : vertex_props[0].substr(0, vertex_props[0].find(' '));
   if (vertex_props != std::vector<std::string>{t + " x", t + " y", t + " z"} ||
       (t != "float" && t != "double") || face_list != "list uchar int vertex_indices") {
     why = "unexpected PLY properties";
@@ -170,8 +171,8 @@ readObj(const std::string& text, MeshFile& m, std::string& why)
     }
     else if (key == "f") {
       std::array<std::uint32_t, 3> tri{};
-      if (!toIndex(a, tri[0]) || !toIndex(b, tri[1]) || !toIndex(c, tri[2]) || !tri[0] ||
-          !tri[1] || !tri[2]) {
+      if (!toIndex(a, tri[0]) || !toIndex(b, tri[1]) || !toIndex(c, tri[2]) || !tri[0] || !tri[1] ||
+          !tri[2]) {
         why = "OBJ face '" + line + "'";
         return false;
       }
@@ -229,7 +230,8 @@ bool
 readStl(const std::string& bytes, MeshFile& m, std::string& why)
 {
   std::uint32_t count = 0;
-  if (bytes.size() < 84 || (std::memcpy(&count, bytes.data() + 80, 4), bytes.size() != 84 + 50 * std::size_t(count))) {
+  if (bytes.size() < 84 ||
+      (std::memcpy(&count, bytes.data() + 80, 4), bytes.size() != 84 + 50 * std::size_t(count))) {
     why = "STL size does not match its triangle count";
     return false;
   }

@@ -42,7 +42,8 @@ inline int
 runProgram(const std::string& args, std::string* err = nullptr)
 {
   const std::string errfile = tmpPath("stderr.txt");
-  const std::string cmd = std::string(PCL_GAMMA_PROGRAM) + " " + args + " > /dev/null 2> " + errfile;
+  const std::string cmd =
+      std::string(PCL_GAMMA_PROGRAM) + " " + args + " > /dev/null 2> " + errfile;
   const int rc = std::system(cmd.c_str());
   if (err)
     *err = readAll(errfile);

@@ -15,9 +15,9 @@
 
 #include <pcl_gamma/xyz_io.h>
 
-#include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
+#include <pcl/PCLPointCloud2.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -116,8 +116,8 @@ writeDoublePcd(const std::string& path, const std::vector<double>& xyz, bool com
   cloud.data.resize(24 * n);
   std::memcpy(cloud.data.data(), xyz.data(), 24 * n);
   pcl::PCDWriter writer;
-  ASSERT_EQ(compressed ? writer.writeBinaryCompressed(path, cloud) : writer.writeBinary(path, cloud),
-            0);
+  ASSERT_EQ(
+      compressed ? writer.writeBinaryCompressed(path, cloud) : writer.writeBinary(path, cloud), 0);
 }
 
 /** Runs the program on \a input into \a output (with \a flags); the file read
@@ -313,8 +313,8 @@ TEST(ExactIo, HugeFiniteValueIsKept)
 // was not (it now falls back to exact integers).
 TEST(ExactIo, MixedMagnitudesFromTheFuzzer)
 {
-  const std::string seed =
-      readAll(std::string(PCL_GAMMA_TEST_DATA_DIR) + "/../fuzz/regressions/program/ply_mixed_magnitudes");
+  const std::string seed = readAll(std::string(PCL_GAMMA_TEST_DATA_DIR) +
+                                   "/../fuzz/regressions/program/ply_mixed_magnitudes");
   ASSERT_GT(seed.size(), 1u);
   const std::string input = tmpPath("mixed.ply");
   std::ofstream(input, std::ios::binary) << seed.substr(1); // the first byte picks the format
