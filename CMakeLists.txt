@@ -49,6 +49,7 @@ add_library(pcl_gamma SHARED
   src/delaunay3d.cpp
   src/delaunay3d_queries.cpp
   src/gamma_indicator.cpp
+  src/selection_rule.cpp
   src/directed_edges.cpp
   src/hull_check.cpp
   src/constriction.cpp

@@ -587,8 +587,9 @@ runDistance(int argc, char** argv)
 {
   const char* const usage =
       "usage: pcl_gamma_bench distance TRUTH.off POINTS.xyz [--continue THRESHOLD] [--samples K] "
-      "[--no-augment] [--step S]";
+      "[--no-augment] [--step S] [--rule gamma|cap|scaled_cap]";
   std::string truth_path, points_path;
+  pcl_gamma::SelectionRule rule = pcl_gamma::SelectionRule::Gamma;
   double threshold = -std::numeric_limits<double>::infinity();
   std::size_t samples = 200000;
   bool augment = true;
@@ -602,6 +603,10 @@ runDistance(int argc, char** argv)
       aopt.gamma_c = -aopt.step;
       if (!(aopt.step > 0.0 && aopt.step <= 1.0))
         return fail("--step must be in (0, 1]");
+    }
+    else if (arg == "--rule" && i + 1 < argc) {
+      if (!pcl_gamma::parseSelectionRule(argv[++i], rule))
+        return fail(std::string("unknown rule '") + argv[i] + "'");
     }
     else if (arg == "--continue" || arg == "--samples") {
       if (i + 1 >= argc)
@@ -646,6 +651,8 @@ runDistance(int argc, char** argv)
     return fail(points_path + ": " + dt.status().message);
   pcl_gamma::ConstrictionOptions options;
   options.continuation_threshold = threshold;
+  options.key = pcl_gamma::removalKeyFor(rule, dt, 10);
+  aopt.key = options.key;
   pcl_gamma::ConstrictionResult result = pcl_gamma::constrict(dt, options);
   const std::size_t missed_at_c0 = result.inside.size();
   if (augment && result.status == pcl_gamma::ConstrictionResult::Status::Locked)
@@ -680,11 +687,12 @@ runDistance(int argc, char** argv)
 
   const double hausdorff =
       std::isnan(h_tm) || std::isnan(h_mt) ? std::nan("") : std::max(h_tm, h_mt);
-  std::printf("{\"truth\":%s,\"points\":%zu,\"triangles\":%zu,\"complete\":%s,\"missed\":%zu,"
+  std::printf("{\"rule\":\"%s\",\"truth\":%s,\"points\":%zu,\"triangles\":%zu,\"complete\":%s,\"missed\":%zu,"
               "\"missed_at_c0\":%zu,\"c_used\":%s,\"continue\":%s,\"hausdorff\":%s,\"mean\":%s,"
               "\"hausdorff_truth_to_mesh\":%s,"
               "\"hausdorff_mesh_to_truth\":%s,\"mean_truth_to_mesh\":%s,"
               "\"mean_mesh_to_truth\":%s,\"removed_continuation\":%zu}\n",
+              pcl_gamma::selectionRuleName(rule),
               jsonString(truth_path).c_str(),
               n,
               result.triangles.size(),

@@ -43,6 +43,9 @@ const char* const kUsage =
     "  --no-auto-augment     when the carving locks, stop there instead of retrying\n"
     "                        with c lowered step by step down to -1\n"
     "  --augment-step STEP   the step of c when retrying, in (0, 1] (default 0.1)\n"
+    "  --rule NAME           the order of removal: gamma (the paper's gamma-indicator,\n"
+    "                        default), cap (largest circumsphere cap first) or\n"
+    "                        scaled_cap (the cap over the local point spacing)\n"
     "  --continue THRESHOLD  after completion, remove two-face cells with key below\n"
     "                        THRESHOLD (default: off)\n"
     "  --ascii               write PLY as text instead of binary little-endian\n"
@@ -62,6 +65,7 @@ struct Options
   bool progress = false;
   bool quiet = false;
   bool ply_ascii = false;
+  pcl_gamma::SelectionRule rule = pcl_gamma::SelectionRule::Gamma;
 };
 
 int
@@ -118,6 +122,11 @@ parse(int argc, char** argv, Options& o)
       if (!v || !parseDouble(v, o.augment_step) || !(o.augment_step > 0.0 && o.augment_step <= 1.0))
         return usageError("--augment-step needs a number in (0, 1]");
     }
+    else if (a == "--rule") {
+      const char* v = value();
+      if (!v || !pcl_gamma::parseSelectionRule(v, o.rule))
+        return usageError("--rule needs one of gamma, cap, scaled_cap");
+    }
     else if (a == "--ascii")
       o.ply_ascii = true;
     else if (a == "--progress")
@@ -152,6 +161,7 @@ struct Run
   pcl_gamma_samples::Precision precision = pcl_gamma_samples::Precision::Float64;
   pcl_gamma_samples::Precision written = pcl_gamma_samples::Precision::Float64;
   std::size_t float_rounded = 0; ///< coordinates an STL file had to round
+  pcl_gamma::SelectionRule rule = pcl_gamma::SelectionRule::Gamma;
 };
 
 std::string
@@ -182,6 +192,7 @@ jsonStats(const Run& run, const pcl_gamma_samples::FileReconstruction& f, double
   for (std::size_t i = 0; i < f.inside.size() && i < cap; ++i)
     list += (i ? "," : "") + std::to_string(f.inside[i]);
   field("missed_indices", list + "]");
+  field("rule", text(pcl_gamma::selectionRuleName(run.rule)));
   field("c_used", num(s.c_used));
   field("cells_removed_gamma", std::to_string(s.cells_removed_gamma));
   field("precision", text(pcl_gamma_samples::precisionName(run.precision)));
@@ -225,6 +236,7 @@ main(int argc, char** argv)
 
   Run run;
   run.points = points.size();
+  run.rule = o.rule;
   run.precision = points.precision;
   run.written = pcl_gamma_samples::writtenPrecision(format, points.precision);
 
@@ -233,6 +245,7 @@ main(int argc, char** argv)
   options.auto_augment = o.auto_augment;
   options.augmentation_step = o.augment_step;
   options.continuation_threshold = o.continuation;
+  options.rule = o.rule;
   if (o.progress)
     options.progress = [](const std::string& stage, double fraction) {
       std::fprintf(stderr, "\r%s: %3.0f%%", stage.c_str(), 100.0 * fraction);

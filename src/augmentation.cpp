@@ -171,7 +171,7 @@ Augmenter::offerOneFace(std::uint32_t face, std::uint32_t w)
   if (predicates::orient3d(p(t[0]), p(t[1]), p(t[2]), p(w)) >= 0)
     return; // w is not on the inner side of the face
   Candidate k;
-  k.key = gammaIndicator(p(t[0]), p(t[1]), p(t[2]), p(w));
+  k.key = options_.key.face(p(t[0]), p(t[1]), p(t[2]), p(w), t[0], t[1], t[2]);
   k.cell = {t[0], t[1], t[2], w};
   std::sort(k.cell.begin(), k.cell.end());
   k.face = face;
@@ -187,7 +187,9 @@ Augmenter::twoFaceKey(std::uint32_t face, int edge) const
   const Surface::Triangle& t = surface_.triangle(face);
   const std::uint32_t a = t[edge], b = t[(edge + 1) % 3], c = t[(edge + 2) % 3];
   const std::uint32_t d = surface_.apexAcross(face, edge);
-  return gammaIndicator(p(a), p(b), p(c), p(d)) + gammaIndicator(p(b), p(a), p(d), p(c));
+  const RemovalKey& key = options_.key;
+  return key.combine(key.face(p(a), p(b), p(c), p(d), a, b, c),
+                     key.face(p(b), p(a), p(d), p(c), b, a, d));
 }
 
 void

@@ -159,26 +159,29 @@ private:
     return dt_.anyCellAroundEdge(c, i, j, [&](std::uint32_t n) { return state_[n].removed != 0; });
   }
 
-  /** The key of face i of c (gamma-indicator w.r.t. the opposite vertex). */
+  /** The key of face i of c under the selection rule (w.r.t. the opposite
+   * vertex). */
   double
   faceKey(std::uint32_t c, int i) const
   {
     const int* f = kFaceTowards[i];
-    return gammaIndicator(dt_.point(dt_.vertex(c, f[0])),
-                          dt_.point(dt_.vertex(c, f[1])),
-                          dt_.point(dt_.vertex(c, f[2])),
-                          dt_.point(dt_.vertex(c, i)));
+    const std::uint32_t a = dt_.vertex(c, f[0]), b = dt_.vertex(c, f[1]), d = dt_.vertex(c, f[2]);
+    return options_.key.face(
+        dt_.point(a), dt_.point(b), dt_.point(d), dt_.point(dt_.vertex(c, i)), a, b, d);
   }
 
-  /** DESIGN §1.2: the key of a cell whose hull faces are \a mask, the sum
-   * of those faces' gamma-indicators. */
+  /** DESIGN §1.2, §1.2b: the key of a cell whose hull faces are \a mask
+   * (one or two faces), combined as the rule says. */
   double
   removalKey(std::uint32_t c, unsigned mask) const
   {
     double key = 0.0;
+    bool first = true;
     for (int i = 0; i < 4; ++i)
-      if (mask & (1u << i))
-        key += faceKey(c, i);
+      if (mask & (1u << i)) {
+        key = first ? faceKey(c, i) : options_.key.combine(key, faceKey(c, i));
+        first = false;
+      }
     return key;
   }
 

@@ -50,13 +50,15 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
     return out;
   }
 
+  // The scaled rule's local spacing counts as constriction time.
+  t0 = Clock::now();
   ConstrictionOptions copt;
+  copt.key = removalKeyFor(options.rule, dt, options.spacing_neighbours);
   copt.continuation_threshold = options.continuation_threshold;
   if (options.progress)
     copt.progress = [&](const char* stage, double fraction) {
       return options.progress(stage, fraction);
     };
-  t0 = Clock::now();
   ConstrictionResult r = constrict(dt, copt);
   status.seconds_constriction = std::chrono::duration<double>(Clock::now() - t0).count();
   if (r.status == ConstrictionResult::Status::Locked &&
@@ -65,6 +67,7 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
     aopt.gamma_c = options.gamma_c < 0.0 ? options.gamma_c : -options.augmentation_step;
     aopt.step = options.auto_augment ? options.augmentation_step : 0.0;
     aopt.progress = copt.progress;
+    aopt.key = copt.key;
     t0 = Clock::now();
     r = augment(dt, r, aopt);
     status.seconds_augmentation = std::chrono::duration<double>(Clock::now() - t0).count();

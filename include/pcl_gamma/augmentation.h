@@ -24,6 +24,8 @@ struct AugmentationOptions
   /** \brief Hull faces offered to a vertex left inside: those around its
    * this many nearest vertices on the hull. */
   std::size_t nearest_hull_vertices = 8;
+  /** \brief The selection rule, as in ConstrictionOptions. */
+  RemovalKey key;
   /** \brief As ConstrictionOptions::progress (stage "augmentation"). */
   std::function<bool(const char* stage, double fraction)> progress;
 };

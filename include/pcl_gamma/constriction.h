@@ -5,6 +5,7 @@
 #pragma once
 
 #include <pcl_gamma/delaunay3d.h>
+#include <pcl_gamma/selection_rule.h>
 
 #include <array>
 #include <cstddef>
@@ -20,6 +21,9 @@ namespace pcl_gamma
 /** \brief Options of constrict() (DESIGN §1.4). */
 struct ConstrictionOptions
 {
+  /** \brief The selection rule and what it needs (DESIGN §1.2, §1.2b); the
+   * paper's γ-indicator by default. */
+  RemovalKey key;
   /** \brief After every vertex is on the hull, go on removing cells with two
    * hull faces whose key is below this threshold (DESIGN §1.4, the paper's
    * fig. 5: it flattens slivers on the surface). -infinity (the default)

@@ -161,6 +161,39 @@ public:
     return continuation_threshold_;
   }
 
+  /** \brief The rule that picks the next tetrahedron to remove (DESIGN
+   * §1.2, §1.2b): pcl_gamma::SelectionRule::Gamma (default, the paper's
+   * gamma-indicator), Cap (the largest circumsphere cap first, Boissonnat's
+   * sculpting order) or ScaledCap (the cap in units of the local point
+   * spacing). Every rule gives a closed genus-0 mesh through every point. */
+  void
+  setSelectionRule(pcl_gamma::SelectionRule rule)
+  {
+    rule_ = rule;
+  }
+
+  /** \brief Get the selection rule. */
+  pcl_gamma::SelectionRule
+  getSelectionRule() const
+  {
+    return rule_;
+  }
+
+  /** \brief The number of nearest neighbours whose mean distance is a
+   * point's local spacing, for ScaledCap (default 10). */
+  void
+  setSpacingNeighbours(std::size_t k)
+  {
+    spacing_neighbours_ = k;
+  }
+
+  /** \brief Get the number of neighbours of the local spacing. */
+  std::size_t
+  getSpacingNeighbours() const
+  {
+    return spacing_neighbours_;
+  }
+
   /** \brief Set a progress callback (empty: none). */
   void
   setProgressCallback(const ProgressCallback& callback)
@@ -211,6 +244,8 @@ private:
   bool auto_augment_ = true;
   double augmentation_step_ = 0.1;
   double continuation_threshold_ = -std::numeric_limits<double>::infinity();
+  pcl_gamma::SelectionRule rule_ = pcl_gamma::SelectionRule::Gamma;
+  std::size_t spacing_neighbours_ = 10;
   ProgressCallback progress_;
   Status status_;
   std::vector<Tetrahedron> interior_;

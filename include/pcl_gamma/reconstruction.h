@@ -30,6 +30,12 @@ struct ReconstructionOptions
    * augmentation_step at a time, down to -1 (DESIGN §1.4). */
   bool auto_augment = true;
   double augmentation_step = 0.1;
+  /** \brief The selection rule of the constriction and the augmentation
+   * (DESIGN §1.2, §1.2b). */
+  SelectionRule rule = SelectionRule::Gamma;
+  /** \brief The neighbours whose mean distance is a point's local spacing,
+   * for SelectionRule::ScaledCap. */
+  std::size_t spacing_neighbours = 10;
   /** \brief See ConstrictionOptions::continuation_threshold (off by default). */
   double continuation_threshold = -std::numeric_limits<double>::infinity();
   /** \brief Called with the stage ("delaunay", "constriction") and the
