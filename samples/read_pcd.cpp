@@ -74,7 +74,7 @@ nextLine(const std::string& bytes, std::size_t& pos, std::string& line)
   line.assign(bytes, pos, end - pos);
   if (!line.empty() && line.back() == '\r')
     line.pop_back();
-  pos = end + 1;
+  pos = end < bytes.size() ? end + 1 : end; // never past the end: data sizes count from pos
   return true;
 }
 

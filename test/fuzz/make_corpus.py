@@ -118,6 +118,9 @@ def main():
     write("xyz", "comments_nan", b"# x y z\n\n1 2 3\nnan 0 0\n4 5 6 7 8\n1e308 -4.9e-324 0\n")
     write("pcd", "header_only", pcd([], "ascii"))
     write("pcd", "nan", pcd([(math.nan,) * 3] * 4, "ascii"))
+    # The header's last line without its newline (the reader once counted
+    # the data from one byte past the end).
+    write("pcd", "data_at_eof", pcd(sphere_f[:4], "binary").split(b"DATA binary\n")[0] + b"DATA binary")
     write("ply", "no_vertex", b"ply\nformat ascii 1.0\nelement face 0\nend_header\n")
     write("obj", "empty_v", b"v\nv 1 2\n")
     for name, pts in sets.items():
