@@ -587,9 +587,10 @@ runDistance(int argc, char** argv)
 {
   const char* const usage =
       "usage: pcl_gamma_bench distance TRUTH.off POINTS.xyz [--continue THRESHOLD] [--samples K] "
-      "[--no-augment] [--step S] [--rule gamma|cap|scaled_cap]";
+      "[--no-augment] [--step S] [--rule gamma|cap|scaled_cap] [--refine]";
   std::string truth_path, points_path;
   pcl_gamma::SelectionRule rule = pcl_gamma::SelectionRule::Gamma;
+  bool refine = false;
   double threshold = -std::numeric_limits<double>::infinity();
   std::size_t samples = 200000;
   bool augment = true;
@@ -604,6 +605,8 @@ runDistance(int argc, char** argv)
       if (!(aopt.step > 0.0 && aopt.step <= 1.0))
         return fail("--step must be in (0, 1]");
     }
+    else if (arg == "--refine")
+      refine = true;
     else if (arg == "--rule" && i + 1 < argc) {
       if (!pcl_gamma::parseSelectionRule(argv[++i], rule))
         return fail(std::string("unknown rule '") + argv[i] + "'");
@@ -652,6 +655,7 @@ runDistance(int argc, char** argv)
   pcl_gamma::ConstrictionOptions options;
   options.continuation_threshold = threshold;
   options.key = pcl_gamma::removalKeyFor(rule, dt, 10);
+  options.refine = refine;
   aopt.key = options.key;
   pcl_gamma::ConstrictionResult result = pcl_gamma::constrict(dt, options);
   const std::size_t missed_at_c0 = result.inside.size();
@@ -687,12 +691,15 @@ runDistance(int argc, char** argv)
 
   const double hausdorff =
       std::isnan(h_tm) || std::isnan(h_mt) ? std::nan("") : std::max(h_tm, h_mt);
-  std::printf("{\"rule\":\"%s\",\"truth\":%s,\"points\":%zu,\"triangles\":%zu,\"complete\":%s,\"missed\":%zu,"
+  std::printf("{\"rule\":\"%s\",\"refine\":%s,\"removed_refinement\":%zu,\"truth\":%s,\"points\":%"
+              "zu,\"triangles\":%zu,\"complete\":%s,\"missed\":%zu,"
               "\"missed_at_c0\":%zu,\"c_used\":%s,\"continue\":%s,\"hausdorff\":%s,\"mean\":%s,"
               "\"hausdorff_truth_to_mesh\":%s,"
               "\"hausdorff_mesh_to_truth\":%s,\"mean_truth_to_mesh\":%s,"
               "\"mean_mesh_to_truth\":%s,\"removed_continuation\":%zu}\n",
               pcl_gamma::selectionRuleName(rule),
+              refine ? "true" : "false",
+              result.removed_refinement,
               jsonString(truth_path).c_str(),
               n,
               result.triangles.size(),

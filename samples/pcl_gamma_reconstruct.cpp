@@ -65,7 +65,7 @@ struct Options
   bool progress = false;
   bool quiet = false;
   bool ply_ascii = false;
-  pcl_gamma::SelectionRule rule = pcl_gamma::SelectionRule::Gamma;
+  pcl_gamma::SelectionRule rule = pcl_gamma::SelectionRule::Cap;
 };
 
 int
@@ -161,7 +161,7 @@ struct Run
   pcl_gamma_samples::Precision precision = pcl_gamma_samples::Precision::Float64;
   pcl_gamma_samples::Precision written = pcl_gamma_samples::Precision::Float64;
   std::size_t float_rounded = 0; ///< coordinates an STL file had to round
-  pcl_gamma::SelectionRule rule = pcl_gamma::SelectionRule::Gamma;
+  pcl_gamma::SelectionRule rule = pcl_gamma::SelectionRule::Cap;
 };
 
 std::string

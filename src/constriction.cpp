@@ -13,6 +13,7 @@
 #include <pcl_gamma/predicates.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace pcl_gamma
 {
@@ -50,6 +51,12 @@ public:
   empty() const
   {
     return a_.empty();
+  }
+
+  void
+  clear()
+  {
+    a_.clear();
   }
   const HeapEntry&
   top() const
@@ -170,11 +177,40 @@ private:
         dt_.point(a), dt_.point(b), dt_.point(d), dt_.point(dt_.vertex(c, i)), a, b, d);
   }
 
+  /** Area of the face of c opposite vertex i. */
+  double
+  faceArea(std::uint32_t c, int i) const
+  {
+    const int* f = kFaceTowards[i];
+    const double* a = dt_.point(dt_.vertex(c, f[0]));
+    const double* b = dt_.point(dt_.vertex(c, f[1]));
+    const double* d = dt_.point(dt_.vertex(c, f[2]));
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double v[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+    const double w[3] = {
+        u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    return 0.5 * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+  }
+
+  /** DESIGN §1.2b, refinement: how much removing the two-face cell c (hull
+   * faces \a mask) changes the surface area; the new faces are the other two. */
+  double
+  areaChange(std::uint32_t c, unsigned mask) const
+  {
+    double change = 0.0;
+    for (int i = 0; i < 4; ++i)
+      change += (mask & (1u << i)) ? -faceArea(c, i) : faceArea(c, i);
+    return change;
+  }
+
   /** DESIGN §1.2, §1.2b: the key of a cell whose hull faces are \a mask
-   * (one or two faces), combined as the rule says. */
+   * (one or two faces), combined as the rule says; in the refinement, the
+   * change of area. */
   double
   removalKey(std::uint32_t c, unsigned mask) const
   {
+    if (refining_)
+      return areaChange(c, mask);
     double key = 0.0;
     bool first = true;
     for (int i = 0; i < 4; ++i)
@@ -229,6 +265,8 @@ private:
   void
   remove(std::uint32_t c, unsigned mask);
   bool
+  drain(ConstrictionResult& result, bool& completed, std::size_t& steps);
+  bool
   hullIsSphere(std::string* why) const;
   void
   fillResult(ConstrictionResult& result) const;
@@ -247,7 +285,8 @@ private:
   std::vector<char> on_hull_; // per point
   std::size_t hull_vertices_ = 0;
   CellHeap heap_;
-  std::size_t one_face_ = 0, two_face_ = 0, continuation_ = 0;
+  std::size_t one_face_ = 0, two_face_ = 0, continuation_ = 0, refined_ = 0;
+  bool refining_ = false; ///< the heap holds area changes (DESIGN §1.2b)
 };
 
 bool
@@ -274,6 +313,13 @@ Constrictor::push(std::uint32_t c)
   // removability anyway), so a cell offered several times walks once.
   const unsigned mask = hullFaces(c);
   const int k = __builtin_popcount(mask);
+  if (refining_) {
+    // Only a removal that lowers the area is a refinement (DESIGN §1.2b).
+    const double change = k == 2 ? areaChange(c, mask) : 0.0;
+    if (change < 0.0)
+      heap_.push(HeapEntry{change, c, state_[c].stamp});
+    return;
+  }
   if (k == 2 || (k == 1 && isRemovable(c, mask)))
     heap_.push(HeapEntry{removalKey(c, mask), c, state_[c].stamp});
 }
@@ -341,12 +387,36 @@ Constrictor::run()
     if (dt_.isInfinite(c))
       push(dt_.neighbor(c, dt_.infiniteIndex(c)));
 
-  const std::size_t nv = dt_.numVertices();
   std::size_t steps = 0;
-  bool completed = hull_vertices_ == nv;
+  bool completed = hull_vertices_ == dt_.numVertices();
+  if (!drain(result, completed, steps))
+    return result;
+  // DESIGN §1.2b: once every vertex is on the hull, two-face removals that
+  // lower the area, the largest drop first; every vertex stays on the hull.
+  if (completed && options_.refine) {
+    refining_ = true;
+    heap_.clear();
+    for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
+      if (!state_[c].removed)
+        push(c);
+    if (!drain(result, completed, steps))
+      return result;
+  }
+  if (cancelled(result))
+    return result;
+  fillResult(result);
+  return result;
+}
+
+/** Removes heap cells while they are removable (DESIGN §1.4); false when the
+ * run ends here (cancelled, or a failed step check). */
+bool
+Constrictor::drain(ConstrictionResult& result, bool& completed, std::size_t& steps)
+{
+  const std::size_t nv = dt_.numVertices();
   while (!heap_.empty()) {
     const HeapEntry e = heap_.top();
-    if (completed && !(e.key < options_.continuation_threshold))
+    if (completed && !refining_ && !(e.key < options_.continuation_threshold))
       break; // continuation: the heap is ordered, nothing below the threshold is left
     heap_.pop();
     if (state_[e.cell].removed || e.stamp != state_[e.cell].stamp)
@@ -359,7 +429,9 @@ Constrictor::run()
     if (completed && __builtin_popcount(mask) != 2)
       continue;
     remove(e.cell, mask);
-    if (completed)
+    if (refining_)
+      ++refined_;
+    else if (completed)
       ++continuation_;
     (__builtin_popcount(mask) == 1 ? one_face_ : two_face_) += 1;
     completed = hull_vertices_ == nv;
@@ -368,16 +440,13 @@ Constrictor::run()
       if (!hullIsSphere(&why)) {
         result.status = ConstrictionResult::Status::Invalid;
         result.message = "internal error: the hull stopped being a sphere: " + why;
-        return result;
+        return false;
       }
     }
     if ((++steps & 4095u) == 0 && cancelled(result))
-      return result;
+      return false;
   }
-  if (cancelled(result))
-    return result;
-  fillResult(result);
-  return result;
+  return !cancelled(result);
 }
 
 void
@@ -388,6 +457,7 @@ Constrictor::fillResult(ConstrictionResult& result) const
   result.removed_one_face = one_face_;
   result.removed_two_face = two_face_;
   result.removed_continuation = continuation_;
+  result.removed_refinement = refined_;
   long double six_volume = 0.0L;
   for (std::uint32_t c = 0; c < dt_.numCells(); ++c) {
     if (state_[c].removed)

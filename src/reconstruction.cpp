@@ -55,6 +55,7 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
   ConstrictionOptions copt;
   copt.key = removalKeyFor(options.rule, dt, options.spacing_neighbours);
   copt.continuation_threshold = options.continuation_threshold;
+  copt.refine = options.refine;
   if (options.progress)
     copt.progress = [&](const char* stage, double fraction) {
       return options.progress(stage, fraction);

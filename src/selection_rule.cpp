@@ -109,7 +109,8 @@ localSpacing(const double* xyz, std::size_t n, std::size_t k, const std::vector<
     return spacing;
   const std::size_t kk = std::min(k + 1, m); // the nearest is the point itself
   flann::Matrix<double> data(points.data(), m, 3);
-  flann::KDTreeSingleIndex<flann::L2_Simple<double>> index(data, flann::KDTreeSingleIndexParams(15));
+  flann::KDTreeSingleIndex<flann::L2_Simple<double>> index(data,
+                                                           flann::KDTreeSingleIndexParams(15));
   index.buildIndex();
   std::vector<std::size_t> nn(m * kk);
   std::vector<double> d2(m * kk);
@@ -139,9 +140,8 @@ removalKeyFor(SelectionRule rule, const Delaunay3D& dt, std::size_t k)
     duplicate[d.first] = true;
   for (std::uint32_t i = 0; i < n; ++i)
     std::copy(dt.point(i), dt.point(i) + 3, &xyz[3 * std::size_t(i)]);
-  return RemovalKey(rule,
-                    std::make_shared<const std::vector<double>>(
-                        localSpacing(xyz.data(), n, k, duplicate)));
+  return RemovalKey(
+      rule, std::make_shared<const std::vector<double>>(localSpacing(xyz.data(), n, k, duplicate)));
 }
 
 double

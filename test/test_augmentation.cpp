@@ -38,6 +38,16 @@ using pcl_gamma::ReconstructionOptions;
 using pcl_gamma::ReconstructionStatus;
 using pcl_gamma_test::isHamiltonPolyhedron;
 
+/** The corpus locks under the paper's rule (DESIGN §1.2); the default rule
+ * (cap) locks on almost none of it, so these tests name the paper's. */
+ReconstructionOptions
+paperRule()
+{
+  ReconstructionOptions o;
+  o.rule = pcl_gamma::SelectionRule::Gamma;
+  return o;
+}
+
 const std::string kCorpus = std::string(PCL_GAMMA_TEST_DATA_DIR) + "/locking";
 
 std::vector<std::string>
@@ -257,10 +267,11 @@ TEST(AugmentationCorpus, ControlsAreUnchanged)
   ASSERT_GE(files.size(), 1u);
   for (const std::string& f : files) {
     const std::vector<double> xyz = load(kCorpus + "/controls/" + f);
-    ReconstructionOptions off;
+    ReconstructionOptions off = paperRule();
     off.auto_augment = false;
     const pcl_gamma::Reconstruction plain = pcl_gamma::reconstruct(xyz.data(), xyz.size() / 3, off);
-    const pcl_gamma::Reconstruction aug = pcl_gamma::reconstruct(xyz.data(), xyz.size() / 3);
+    const pcl_gamma::Reconstruction aug =
+        pcl_gamma::reconstruct(xyz.data(), xyz.size() / 3, paperRule());
     ASSERT_TRUE(plain.status.complete()) << f << ": " << plain.status.message;
     EXPECT_TRUE(aug.status.complete()) << f;
     EXPECT_EQ(plain.triangles, aug.triangles) << f;
@@ -278,7 +289,8 @@ fileNeedingEscalation()
 {
   for (const std::string& f : xyzFilesIn(kCorpus)) {
     const std::vector<double> xyz = load(kCorpus + "/" + f);
-    const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(xyz.data(), xyz.size() / 3);
+    const pcl_gamma::Reconstruction r =
+        pcl_gamma::reconstruct(xyz.data(), xyz.size() / 3, paperRule());
     if (r.status.complete() && r.status.c_used < -0.1)
       return f;
   }
@@ -290,7 +302,7 @@ TEST(Augmentation, FixedCDoesNotEscalate)
   const std::string f = fileNeedingEscalation();
   ASSERT_FALSE(f.empty()) << "no corpus input needs c below -0.1";
   const std::vector<double> xyz = load(kCorpus + "/" + f);
-  ReconstructionOptions fixed;
+  ReconstructionOptions fixed = paperRule();
   fixed.gamma_c = -0.1;
   fixed.auto_augment = false;
   const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(xyz.data(), xyz.size() / 3, fixed);
@@ -305,7 +317,7 @@ TEST(Augmentation, FixedCDoesNotEscalate)
   EXPECT_LT(e.status.c_used, -0.1) << f;
   EXPECT_TRUE(e.interior_tetrahedra.empty()) << f;
   // With c = 0 and no escalation the lock stays.
-  ReconstructionOptions none;
+  ReconstructionOptions none = paperRule();
   none.auto_augment = false;
   const pcl_gamma::Reconstruction z = pcl_gamma::reconstruct(xyz.data(), xyz.size() / 3, none);
   EXPECT_EQ(z.status.code, ReconstructionStatus::Code::Locked) << f;
@@ -317,8 +329,10 @@ TEST(Augmentation, IsDeterministic)
   const std::vector<std::string> files = xyzFilesIn(kCorpus);
   ASSERT_FALSE(files.empty());
   const std::vector<double> xyz = load(kCorpus + "/" + files.front());
-  const pcl_gamma::Reconstruction a = pcl_gamma::reconstruct(xyz.data(), xyz.size() / 3);
-  const pcl_gamma::Reconstruction b = pcl_gamma::reconstruct(xyz.data(), xyz.size() / 3);
+  const pcl_gamma::Reconstruction a =
+      pcl_gamma::reconstruct(xyz.data(), xyz.size() / 3, paperRule());
+  const pcl_gamma::Reconstruction b =
+      pcl_gamma::reconstruct(xyz.data(), xyz.size() / 3, paperRule());
   EXPECT_EQ(a.triangles, b.triangles);
   EXPECT_EQ(a.status.c_used, b.status.c_used);
 }

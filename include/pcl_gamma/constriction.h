@@ -29,6 +29,10 @@ struct ConstrictionOptions
    * fig. 5: it flattens slivers on the surface). -infinity (the default)
    * turns the continuation off. */
   double continuation_threshold = -std::numeric_limits<double>::infinity();
+  /** \brief After every vertex is on the hull, remove two-face cells while
+   * that lowers the surface area, the largest drop first (DESIGN §1.2b);
+   * after the continuation, if both are on. */
+  bool refine = false;
 
   /** \brief Called now and then with the stage ("constriction") and the
    * fraction of vertices on the hull; returning false cancels cleanly. */
@@ -62,6 +66,7 @@ struct ConstrictionResult
   std::size_t removed_one_face = 0;     ///< cells removed with one hull face
   std::size_t removed_two_face = 0;     ///< cells removed with two hull faces
   std::size_t removed_continuation = 0; ///< of the two-face ones, after completion
+  std::size_t removed_refinement = 0;   ///< of the two-face ones, by the refinement
   std::size_t removed_gamma = 0;        ///< cells removed by the γ(c) augmentation
   double gamma_c = 0.0;                 ///< the graph parameter c at the end
 

@@ -244,7 +244,7 @@ private:
   bool auto_augment_ = true;
   double augmentation_step_ = 0.1;
   double continuation_threshold_ = -std::numeric_limits<double>::infinity();
-  pcl_gamma::SelectionRule rule_ = pcl_gamma::SelectionRule::Gamma;
+  pcl_gamma::SelectionRule rule_ = pcl_gamma::SelectionRule::Cap;
   std::size_t spacing_neighbours_ = 10;
   ProgressCallback progress_;
   Status status_;

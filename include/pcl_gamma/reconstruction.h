@@ -32,10 +32,12 @@ struct ReconstructionOptions
   double augmentation_step = 0.1;
   /** \brief The selection rule of the constriction and the augmentation
    * (DESIGN §1.2, §1.2b). */
-  SelectionRule rule = SelectionRule::Gamma;
+  SelectionRule rule = SelectionRule::Cap;
   /** \brief The neighbours whose mean distance is a point's local spacing,
    * for SelectionRule::ScaledCap. */
   std::size_t spacing_neighbours = 10;
+  /** \brief See ConstrictionOptions::refine. */
+  bool refine = false;
   /** \brief See ConstrictionOptions::continuation_threshold (off by default). */
   double continuation_threshold = -std::numeric_limits<double>::infinity();
   /** \brief Called with the stage ("delaunay", "constriction") and the

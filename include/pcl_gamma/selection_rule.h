@@ -69,9 +69,9 @@ public:
   RemovalKey() = default;
   /** \a spacing: per vertex id, needed by ScaledCap only. */
   RemovalKey(SelectionRule rule, std::shared_ptr<const std::vector<double>> spacing)
-      : rule_(rule), spacing_(std::move(spacing))
-  {
-  }
+  : rule_(rule)
+  , spacing_(std::move(spacing))
+  {}
 
   SelectionRule
   rule() const

@@ -1,0 +1,171 @@
+#!/usr/bin/env python3
+"""Synthetic closed shapes with an exact truth, for the fidelity bench.
+
+make_shapes.py SHAPE N SEED OUTDIR [--uneven]
+
+Writes OUTDIR/SHAPE_N[_uneven].off (the truth: a fine triangulation of the
+surface) and OUTDIR/SHAPE_N[_uneven].xyz (N points on that truth, 17 digits).
+Points are area-uniform on the truth triangles, or with --uneven drawn with a
+density that varies 20-fold across the shape (weight exp(3 z') for z' the
+height scaled to [0, 1]).
+
+SHAPE:
+  candlestick  a surface of revolution: wide base, thin stem (radius 0.06 of
+               the height), cup (the paper's fig. 5 kind)
+  dumbbell     two spheres joined by a narrow neck
+  bumpy        r = 1 + 0.2 sin(5 theta) sin(5 phi)
+"""
+import bisect
+import math
+import random
+import sys
+
+
+def revolution(profile, nz, nt):
+    """A closed surface of revolution about z; profile(s) -> (r, z), s in [0, 1],
+    r = 0 at both ends."""
+    verts, tris = [], []
+    rings = []
+    for i in range(1, nz):
+        r, z = profile(i / nz)
+        ring = []
+        for j in range(nt):
+            t = 2 * math.pi * j / nt
+            ring.append(len(verts))
+            verts.append((r * math.cos(t), r * math.sin(t), z))
+        rings.append(ring)
+    bottom = len(verts)
+    verts.append((0.0, 0.0, profile(0.0)[1]))
+    top = len(verts)
+    verts.append((0.0, 0.0, profile(1.0)[1]))
+    for j in range(nt):
+        k = (j + 1) % nt
+        tris.append((bottom, rings[0][k], rings[0][j]))
+        tris.append((top, rings[-1][j], rings[-1][k]))
+    for a, b in zip(rings, rings[1:]):
+        for j in range(nt):
+            k = (j + 1) % nt
+            tris.append((a[j], a[k], b[k]))
+            tris.append((a[j], b[k], b[j]))
+    return verts, tris
+
+
+def smoothstep(a, b, x):
+    t = min(max((x - a) / (b - a), 0.0), 1.0)
+    return t * t * (3 - 2 * t)
+
+
+def candlestick():
+    # Profile by arc-ish parameter: base disc (r 0.5), stem (r 0.06), cup (r 0.35).
+    def radius(z):
+        base = 0.5 * (1 - smoothstep(0.08, 0.16, z))
+        stem = 0.06
+        cup = 0.35 * smoothstep(0.72, 0.86, z)
+        return max(base, stem, cup)
+
+    def profile(s):
+        z = s
+        r = radius(z)
+        # Close the ends with a rounded cap.
+        if s < 0.02:
+            r *= math.sqrt(s / 0.02)
+        if s > 0.98:
+            r *= math.sqrt((1 - s) / 0.02)
+        return r, z
+
+    return revolution(profile, 600, 160)
+
+
+def dumbbell():
+    def profile(s):
+        z = -1.2 + 2.4 * s
+        a = max(0.0, 0.5 ** 2 - (z + 0.6) ** 2)
+        b = max(0.0, 0.5 ** 2 - (z - 0.6) ** 2)
+        r = max(math.sqrt(a), math.sqrt(b))
+        neck = 0.12 if abs(z) < 0.25 else 0.0
+        return max(r, neck * (1 - smoothstep(0.2, 0.25, abs(z))) + 0.0), z
+
+    return revolution(profile, 600, 160)
+
+
+def bumpy():
+    verts, tris = [], []
+    nu, nv = 300, 600
+    rings = []
+    for i in range(1, nu):
+        th = math.pi * i / nu
+        ring = []
+        for j in range(nv):
+            ph = 2 * math.pi * j / nv
+            r = 1 + 0.2 * math.sin(5 * th) * math.sin(5 * ph)
+            ring.append(len(verts))
+            verts.append((r * math.sin(th) * math.cos(ph), r * math.sin(th) * math.sin(ph),
+                          r * math.cos(th)))
+        rings.append(ring)
+    top = len(verts)
+    verts.append((0.0, 0.0, 1.0))
+    bottom = len(verts)
+    verts.append((0.0, 0.0, -1.0))
+    for j in range(nv):
+        k = (j + 1) % nv
+        tris.append((top, rings[0][j], rings[0][k]))
+        tris.append((bottom, rings[-1][k], rings[-1][j]))
+    for a, b in zip(rings, rings[1:]):
+        for j in range(nv):
+            k = (j + 1) % nv
+            tris.append((a[j], b[j], b[k]))
+            tris.append((a[j], b[k], a[k]))
+    return verts, tris
+
+
+def area(p, q, r):
+    u = [q[i] - p[i] for i in range(3)]
+    v = [r[i] - p[i] for i in range(3)]
+    w = (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
+    return 0.5 * math.sqrt(sum(x * x for x in w))
+
+
+def main():
+    args = [a for a in sys.argv[1:] if not a.startswith('--')]
+    uneven = '--uneven' in sys.argv
+    if len(args) != 4:
+        sys.exit(__doc__)
+    shape, n, seed, outdir = args[0], int(float(args[1])), int(args[2]), args[3]
+    verts, tris = {'candlestick': candlestick, 'dumbbell': dumbbell, 'bumpy': bumpy}[shape]()
+    zs = [v[2] for v in verts]
+    z0, z1 = min(zs), max(zs)
+    weights = []
+    for t in tris:
+        p, q, r = (verts[i] for i in t)
+        w = area(p, q, r)
+        if uneven:
+            zc = ((p[2] + q[2] + r[2]) / 3 - z0) / (z1 - z0)
+            w *= math.exp(3 * zc)
+        weights.append(w)
+    cum = []
+    s = 0.0
+    for w in weights:
+        s += w
+        cum.append(s)
+    rng = random.Random(seed)
+    name = '%s/%s_%d%s' % (outdir, shape, n, '_uneven' if uneven else '')
+    with open(name + '.xyz', 'w') as f:
+        for _ in range(n):
+            t = tris[min(bisect.bisect_left(cum, rng.random() * s), len(tris) - 1)]
+            a, b = rng.random(), rng.random()
+            if a + b > 1:
+                a, b = 1 - a, 1 - b
+            p, q, r = (verts[i] for i in t)
+            x = [p[i] + a * (q[i] - p[i]) + b * (r[i] - p[i]) for i in range(3)]
+            f.write('%r %r %r\n' % tuple(x))
+    with open(name + '.off', 'w') as f:
+        f.write('OFF\n%d %d 0\n' % (len(verts), len(tris)))
+        for v in verts:
+            f.write('%r %r %r\n' % v)
+        for t in tris:
+            f.write('3 %d %d %d\n' % t)
+    print(name)
+
+
+if __name__ == '__main__':
+    main()
