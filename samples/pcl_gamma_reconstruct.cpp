@@ -28,8 +28,8 @@ namespace
 const char* const kUsage =
     "usage: pcl_gamma_reconstruct [options] [INPUT OUTPUT]\n"
     "  A closed, outward-oriented triangle mesh through every point of INPUT\n"
-    "  (Veltkamp's gamma-indicator constriction of the exact Delaunay\n"
-    "  tetrahedrization). Without INPUT and OUTPUT: the bundled sample\n"
+    "  (Veltkamp's constriction of the exact Delaunay tetrahedrization,\n"
+    "  largest circumsphere cap first). Without INPUT and OUTPUT: the bundled sample\n"
     "  bunny.pcd -> bunny_mesh.ply in the working directory.\n"
     "  INPUT:  .pcd, .ply, .obj, or .xyz (x y z per line, # comments)\n"
     "  OUTPUT: .ply (binary little-endian), .obj, .vtk or .stl\n"
@@ -43,9 +43,11 @@ const char* const kUsage =
     "  --no-auto-augment     when the carving locks, stop there instead of retrying\n"
     "                        with c lowered step by step down to -1\n"
     "  --augment-step STEP   the step of c when retrying, in (0, 1] (default 0.1)\n"
-    "  --rule NAME           the order of removal: gamma (the paper's gamma-indicator,\n"
-    "                        default), cap (largest circumsphere cap first) or\n"
-    "                        scaled_cap (the cap over the local point spacing)\n"
+    "  --rule NAME           the order of removal: cap (largest circumsphere cap\n"
+    "                        first, the default), gamma (the paper's gamma-indicator)\n"
+    "                        or scaled_cap (the cap over the local point spacing)\n"
+    "  --refine              after completion, flip surface edges inward while that\n"
+    "                        lowers the area\n"
     "  --continue THRESHOLD  after completion, remove two-face cells with key below\n"
     "                        THRESHOLD (default: off)\n"
     "  --ascii               write PLY as text instead of binary little-endian\n"
@@ -66,6 +68,7 @@ struct Options
   bool quiet = false;
   bool ply_ascii = false;
   pcl_gamma::SelectionRule rule = pcl_gamma::SelectionRule::Cap;
+  bool refine = false;
 };
 
 int
@@ -127,6 +130,8 @@ parse(int argc, char** argv, Options& o)
       if (!v || !pcl_gamma::parseSelectionRule(v, o.rule))
         return usageError("--rule needs one of gamma, cap, scaled_cap");
     }
+    else if (a == "--refine")
+      o.refine = true;
     else if (a == "--ascii")
       o.ply_ascii = true;
     else if (a == "--progress")
@@ -246,6 +251,7 @@ main(int argc, char** argv)
   options.augmentation_step = o.augment_step;
   options.continuation_threshold = o.continuation;
   options.rule = o.rule;
+  options.refine = o.refine;
   if (o.progress)
     options.progress = [](const std::string& stage, double fraction) {
       std::fprintf(stderr, "\r%s: %3.0f%%", stage.c_str(), 100.0 * fraction);

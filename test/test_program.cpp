@@ -143,6 +143,24 @@ TEST(Program, BadOptionsFailCleanly)
   EXPECT_EQ(run("--augment-step 0 " + kData + "/bunny.pcd " + tmp("x.ply"), &err), 1);
   EXPECT_NE(err.find("(0, 1]"), std::string::npos) << err;
   EXPECT_EQ(run("--help", &err), 0);
+  EXPECT_EQ(run("--rule frobnicate " + kData + "/bunny.pcd " + tmp("x.ply"), &err), 1);
+  EXPECT_NE(err.find("gamma, cap, scaled_cap"), std::string::npos) << err;
+}
+
+// --rule picks the selection rule (default cap) and the stats say which.
+TEST(Program, SelectionRules)
+{
+  const std::string stats = tmp("rule.json");
+  ASSERT_EQ(run("--stats " + stats + " " + kData + "/bunny.pcd " + tmp("r.ply")), 0);
+  EXPECT_NE(readAll(stats).find("\"rule\":\"cap\""), std::string::npos) << readAll(stats);
+  for (const char* rule : {"gamma", "cap", "scaled_cap"}) {
+    ASSERT_EQ(run(std::string("--refine --rule ") + rule + " --stats " + stats + " " + kData +
+                  "/lamppost.pcd " + tmp("r.ply")),
+              0)
+        << rule;
+    EXPECT_NE(readAll(stats).find(std::string("\"rule\":\"") + rule + "\""), std::string::npos);
+    EXPECT_NE(readAll(stats).find("\"complete\":true"), std::string::npos) << rule;
+  }
 }
 
 // A cloud on which the Delaunay carving locks: exit 0 with the augmentation

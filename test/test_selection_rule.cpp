@@ -318,4 +318,29 @@ TEST(SelectionRule, CapFollowsTheBumpsCloserThanGamma)
   EXPECT_LT(error[1], 0.75 * error[0]) << "gamma " << error[0] << ", cap " << error[1];
 }
 
+// The one locking input of the corpus on which cap locks too (a torus, 600
+// points): the γ(c) augmentation carries cap's carving on with cap's keys.
+TEST(SelectionRule, CapLocksAndTheAugmentationCarriesItOn)
+{
+  std::vector<double> xyz;
+  std::string error;
+  ASSERT_TRUE(pcl_gamma::readXyz(std::string(PCL_GAMMA_TEST_DATA_DIR) +
+                                     "/locking/nonuniform_clustered_torus_600.xyz",
+                                 xyz,
+                                 &error))
+      << error;
+  pcl_gamma::ReconstructionOptions o;
+  ASSERT_EQ(o.rule, SelectionRule::Cap);
+  o.auto_augment = false;
+  const pcl_gamma::Reconstruction locked = pcl_gamma::reconstruct(xyz.data(), xyz.size() / 3, o);
+  EXPECT_EQ(locked.status.code, pcl_gamma::ReconstructionStatus::Code::Locked);
+  o.auto_augment = true;
+  const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(xyz.data(), xyz.size() / 3, o);
+  ASSERT_TRUE(r.status.complete()) << r.status.message;
+  EXPECT_LT(r.status.c_used, 0.0);
+  EXPECT_GT(r.status.cells_removed_gamma, 0u);
+  std::string why;
+  EXPECT_TRUE(pcl_gamma_test::isHamiltonPolyhedron(xyz, distinct(xyz), r.triangles, &why)) << why;
+}
+
 } // namespace

@@ -162,10 +162,12 @@ public:
   }
 
   /** \brief The rule that picks the next tetrahedron to remove (DESIGN
-   * §1.2, §1.2b): pcl_gamma::SelectionRule::Gamma (default, the paper's
-   * gamma-indicator), Cap (the largest circumsphere cap first, Boissonnat's
-   * sculpting order) or ScaledCap (the cap in units of the local point
-   * spacing). Every rule gives a closed genus-0 mesh through every point. */
+   * §1.2, §1.2b): pcl_gamma::SelectionRule::Cap (default: the largest
+   * circumsphere cap first, Boissonnat's sculpting order), Gamma (the
+   * paper's gamma-indicator) or ScaledCap (the cap in units of the local
+   * point spacing). Every rule gives a closed genus-0 mesh through every
+   * point; Cap follows concavities that the paper's rule bridges (README,
+   * bench/RESULTS_FIDELITY.md). */
   void
   setSelectionRule(pcl_gamma::SelectionRule rule)
   {
@@ -177,6 +179,22 @@ public:
   getSelectionRule() const
   {
     return rule_;
+  }
+
+  /** \brief After every point is on the surface, remove tetrahedra with two
+   * surface faces while that lowers the surface area (default off: on the
+   * shared models it changed the distance to the true surface by under 1 %). */
+  void
+  setRefinement(bool on)
+  {
+    refine_ = on;
+  }
+
+  /** \brief Get whether the refinement runs. */
+  bool
+  getRefinement() const
+  {
+    return refine_;
   }
 
   /** \brief The number of nearest neighbours whose mean distance is a
@@ -246,6 +264,7 @@ private:
   double continuation_threshold_ = -std::numeric_limits<double>::infinity();
   pcl_gamma::SelectionRule rule_ = pcl_gamma::SelectionRule::Cap;
   std::size_t spacing_neighbours_ = 10;
+  bool refine_ = false;
   ProgressCallback progress_;
   Status status_;
   std::vector<Tetrahedron> interior_;

@@ -64,6 +64,7 @@ pcl::GammaConstriction<PointInT>::performReconstruction(std::vector<pcl::Vertice
   options.augmentation_step = augmentation_step_;
   options.continuation_threshold = continuation_threshold_;
   options.rule = rule_;
+  options.refine = refine_;
   options.spacing_neighbours = spacing_neighbours_;
   options.progress = progress_;
   const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(xyz.data(), map.size(), options);
