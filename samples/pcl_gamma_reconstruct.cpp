@@ -46,8 +46,9 @@ const char* const kUsage =
     "  --rule NAME           the order of removal: cap (largest circumsphere cap\n"
     "                        first, the default), gamma (the paper's gamma-indicator)\n"
     "                        or scaled_cap (the cap over the local point spacing)\n"
-    "  --refine              after completion, flip surface edges inward while that\n"
-    "                        lowers the area\n"
+    "  --no-refine           skip the refinement after completion (carving the\n"
+    "                        groups of large empty spheres at the surface as sets,\n"
+    "                        then inward edge flips that lower the area)\n"
     "  --continue THRESHOLD  after completion, remove two-face cells with key below\n"
     "                        THRESHOLD (default: off)\n"
     "  --ascii               write PLY as text instead of binary little-endian\n"
@@ -68,7 +69,7 @@ struct Options
   bool quiet = false;
   bool ply_ascii = false;
   pcl_gamma::SelectionRule rule = pcl_gamma::SelectionRule::Cap;
-  bool refine = false;
+  bool refine = true;
 };
 
 int
@@ -130,8 +131,8 @@ parse(int argc, char** argv, Options& o)
       if (!v || !pcl_gamma::parseSelectionRule(v, o.rule))
         return usageError("--rule needs one of gamma, cap, scaled_cap");
     }
-    else if (a == "--refine")
-      o.refine = true;
+    else if (a == "--no-refine")
+      o.refine = false;
     else if (a == "--ascii")
       o.ply_ascii = true;
     else if (a == "--progress")

@@ -125,6 +125,26 @@ private:
   std::vector<HeapEntry> a_;
 };
 
+/** Scales the given vectors (null: skipped) by one power of two 2^-k so
+ * that the largest coordinate is about 1; returns k. Exact. */
+int
+unitScale(double* u, double* v, double* w)
+{
+  double largest = 0.0;
+  for (const double* x : {u, v, w})
+    if (x)
+      for (int j = 0; j < 3; ++j)
+        largest = std::max(largest, std::fabs(x[j]));
+  if (!(largest > 0.0) || !std::isfinite(largest))
+    return 0;
+  const int k = std::ilogb(largest);
+  for (double* x : {u, v, w})
+    if (x)
+      for (int j = 0; j < 3; ++j)
+        x[j] = std::ldexp(x[j], -k);
+  return k;
+}
+
 class Constrictor
 {
 public:
@@ -177,7 +197,8 @@ private:
         dt_.point(a), dt_.point(b), dt_.point(d), dt_.point(dt_.vertex(c, i)), a, b, d);
   }
 
-  /** Area of the face of c opposite vertex i. */
+  /** Area of the face of c opposite vertex i, computed at unit scale (a
+   * power of two, exact) so that it neither over- nor underflows. */
   double
   faceArea(std::uint32_t c, int i) const
   {
@@ -185,11 +206,12 @@ private:
     const double* a = dt_.point(dt_.vertex(c, f[0]));
     const double* b = dt_.point(dt_.vertex(c, f[1]));
     const double* d = dt_.point(dt_.vertex(c, f[2]));
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-    const double v[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+    double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    double v[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+    const int k = unitScale(u, v, nullptr);
     const double w[3] = {
         u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-    return 0.5 * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    return std::ldexp(0.5 * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]), 2 * k);
   }
 
   /** DESIGN §1.2b, refinement: how much removing the two-face cell c (hull
@@ -266,6 +288,16 @@ private:
   remove(std::uint32_t c, unsigned mask);
   bool
   drain(ConstrictionResult& result, bool& completed, std::size_t& steps);
+  void
+  carveLabelledSets();
+  bool
+  removableAsSet(std::vector<std::uint32_t>& set, std::vector<char>& in_set) const;
+  bool
+  linkIsOneCycle(std::uint32_t v, std::uint32_t start, const std::vector<char>& in_set) const;
+  bool
+  surfaceIsSphere(const std::vector<char>& in_set) const;
+  double
+  circumradius(std::uint32_t c) const;
   bool
   hullIsSphere(std::string* why) const;
   void
@@ -286,6 +318,7 @@ private:
   std::size_t hull_vertices_ = 0;
   CellHeap heap_;
   std::size_t one_face_ = 0, two_face_ = 0, continuation_ = 0, refined_ = 0;
+  std::size_t carved_sets_ = 0, carved_cells_ = 0;
   bool refining_ = false; ///< the heap holds area changes (DESIGN §1.2b)
 };
 
@@ -394,6 +427,8 @@ Constrictor::run()
   // DESIGN §1.2b: once every vertex is on the hull, two-face removals that
   // lower the area, the largest drop first; every vertex stays on the hull.
   if (completed && options_.refine) {
+    if (options_.spacing)
+      carveLabelledSets();
     refining_ = true;
     heap_.clear();
     for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
@@ -449,6 +484,239 @@ Constrictor::drain(ConstrictionResult& result, bool& completed, std::size_t& ste
   return !cancelled(result);
 }
 
+double
+Constrictor::circumradius(std::uint32_t c) const
+{
+  const double* a = dt_.point(dt_.vertex(c, 0));
+  double e[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      e[i][j] = dt_.point(dt_.vertex(c, i + 1))[j] - a[j];
+  const int k = unitScale(e[0], e[1], e[2]); // degree 3 below: keep it in range
+  // The circumcentre o (relative to a) solves 2 e_i . o = |e_i|^2.
+  const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+                     e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+                     e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+  if (!(det != 0.0))
+    return std::numeric_limits<double>::infinity();
+  double r[3];
+  for (int i = 0; i < 3; ++i)
+    r[i] = 0.5 * (e[i][0] * e[i][0] + e[i][1] * e[i][1] + e[i][2] * e[i][2]);
+  const double o[3] = {
+      (r[0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+       e[0][1] * (r[1] * e[2][2] - e[1][2] * r[2]) + e[0][2] * (r[1] * e[2][1] - e[1][1] * r[2])) /
+          det,
+      (e[0][0] * (r[1] * e[2][2] - e[1][2] * r[2]) -
+       r[0] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+       e[0][2] * (e[1][0] * r[2] - r[1] * e[2][0])) /
+          det,
+      (e[0][0] * (e[1][1] * r[2] - r[1] * e[2][1]) - e[0][1] * (e[1][0] * r[2] - r[1] * e[2][0]) +
+       r[0] * (e[1][0] * e[2][1] - e[1][1] * e[2][0])) /
+          det};
+  return std::ldexp(std::sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]), k);
+}
+
+/** With the cells flagged in \a in_set removed too: is the link of vertex
+ * v (in the star of v, found from the cell \a start around v) one cycle? An
+ * empty link means v would leave the surface; a vertex of degree four a
+ * pinched vertex or an edge in four faces. */
+bool
+Constrictor::linkIsOneCycle(std::uint32_t v,
+                            std::uint32_t start,
+                            const std::vector<char>& in_set) const
+{
+  auto gone = [&](std::uint32_t c) { return state_[c].removed || in_set[c]; };
+  // The star of v: cells through faces that contain v.
+  std::vector<std::uint32_t> star{start};
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> link; // edges x-y
+  std::size_t visited = 0;
+  while (visited < star.size()) {
+    const std::uint32_t c = star[visited++];
+    int at = 0;
+    while (dt_.vertex(c, at) != v)
+      ++at;
+    for (int i = 0; i < 4; ++i) {
+      if (i == at)
+        continue;
+      const std::uint32_t n = dt_.neighbor(c, i);
+      if (!gone(c) && gone(n)) {
+        // The face opposite i contains v: its other two vertices are a link edge.
+        std::uint32_t e[2], k = 0;
+        for (int j = 0; j < 4; ++j)
+          if (j != i && j != at)
+            e[k++] = dt_.vertex(c, j);
+        link.emplace_back(e[0], e[1]);
+      }
+      if (std::find(star.begin(), star.end(), n) == star.end())
+        star.push_back(n);
+    }
+  }
+  if (link.size() < 3)
+    return false;
+  // One cycle: every link vertex in exactly two edges, and one walk covers all.
+  std::vector<std::uint32_t> ends;
+  for (const auto& e : link)
+    ends.insert(ends.end(), {e.first, e.second});
+  std::sort(ends.begin(), ends.end());
+  for (std::size_t k = 0; k < ends.size(); k += 2)
+    if (ends[k] != ends[k + 1] || (k + 2 < ends.size() && ends[k + 2] == ends[k]))
+      return false;
+  std::size_t steps = 1;
+  std::uint32_t prev = link[0].first, at = link[0].second;
+  std::vector<char> used(link.size(), 0);
+  used[0] = 1;
+  while (at != link[0].first) {
+    bool moved = false;
+    for (std::size_t k = 0; k < link.size() && !moved; ++k)
+      if (!used[k] && (link[k].first == at || link[k].second == at)) {
+        used[k] = 1;
+        prev = at;
+        at = link[k].first == at ? link[k].second : link[k].first;
+        moved = true;
+        ++steps;
+      }
+    if (!moved)
+      return false;
+  }
+  (void)prev;
+  return steps == link.size();
+}
+
+/** The surface with the cells of \a in_set removed too, checked whole: a
+ * closed 2-manifold sphere (one component, Euler characteristic 2) through
+ * every vertex. The solid stays a union of Delaunay cells, so the surface
+ * stays embedded. */
+bool
+Constrictor::surfaceIsSphere(const std::vector<char>& in_set) const
+{
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::vector<char> seen(dt_.numPoints(), 0);
+  std::size_t covered = 0;
+  for (std::uint32_t c = 0; c < dt_.numCells(); ++c) {
+    if (state_[c].removed || in_set[c])
+      continue;
+    for (int i = 0; i < 4; ++i) {
+      const std::uint32_t n = dt_.neighbor(c, i);
+      if (state_[n].removed || in_set[n]) {
+        const int* f = kFaceTowards[i];
+        triangles.push_back({dt_.vertex(c, f[0]), dt_.vertex(c, f[2]), dt_.vertex(c, f[1])});
+        for (const std::uint32_t v : triangles.back())
+          if (!seen[v]) {
+            seen[v] = 1;
+            ++covered;
+          }
+      }
+    }
+  }
+  return covered == dt_.numVertices() && detail::isClosedSphere(triangles, nullptr);
+}
+
+/** Can \a set (flagged in \a in_set) be removed as one move? Where a vertex
+ * of it would get a link that is not one cycle, the set's cells at that
+ * vertex are kept and the rest is tried again (a few rounds); what is left
+ * must pass the whole-surface check. \a set and \a in_set are left as the
+ * set that passed (empty when none). */
+bool
+Constrictor::removableAsSet(std::vector<std::uint32_t>& set, std::vector<char>& in_set) const
+{
+  for (int round = 0; round < 8 && !set.empty(); ++round) {
+    std::vector<std::uint32_t> bad;
+    std::vector<std::uint32_t> checked;
+    for (const std::uint32_t c : set)
+      for (int i = 0; i < 4; ++i) {
+        const std::uint32_t v = dt_.vertex(c, i);
+        if (std::find(checked.begin(), checked.end(), v) != checked.end())
+          continue;
+        checked.push_back(v);
+        if (!linkIsOneCycle(v, c, in_set))
+          bad.push_back(v);
+      }
+    if (bad.empty())
+      return surfaceIsSphere(in_set);
+    std::vector<std::uint32_t> kept;
+    for (const std::uint32_t c : set) {
+      bool touches = false;
+      for (int i = 0; i < 4 && !touches; ++i)
+        touches = std::find(bad.begin(), bad.end(), dt_.vertex(c, i)) != bad.end();
+      if (touches)
+        in_set[c] = 0;
+      else
+        kept.push_back(c);
+    }
+    set.swap(kept);
+  }
+  return false;
+}
+
+/** DESIGN §1.2b, "label the outside as a set, remove it at once": cells next
+ * to the surface whose circumsphere is large for the local spacing are
+ * outside; each connected group of them (through faces) goes as one move,
+ * the groups with the largest ratio first, where the result stays a
+ * Hamilton polyhedron. */
+void
+Constrictor::carveLabelledSets()
+{
+  const std::vector<double>& s = *options_.spacing;
+  const std::uint32_t nc = static_cast<std::uint32_t>(dt_.numCells());
+  std::vector<double> ratio(nc, 0.0);
+  std::vector<char> outside(nc, 0);
+  for (std::uint32_t c = 0; c < nc; ++c) {
+    if (state_[c].removed)
+      continue;
+    double local = 0.0;
+    for (int i = 0; i < 4; ++i)
+      local += s[dt_.vertex(c, i)] / 4.0;
+    ratio[c] = local > 0.0 ? circumradius(c) / local : 0.0;
+    outside[c] = ratio[c] > options_.outside_ratio;
+  }
+  // Groups that touch the surface, found by a flood through faces.
+  std::vector<char> grouped(nc, 0), in_set(nc, 0);
+  std::vector<std::pair<double, std::vector<std::uint32_t>>> groups;
+  for (std::uint32_t c = 0; c < nc; ++c) {
+    if (!outside[c] || grouped[c] || hullFaces(c) == 0)
+      continue;
+    std::vector<std::uint32_t> group{c};
+    grouped[c] = 1;
+    double top = 0.0;
+    for (std::size_t k = 0; k < group.size(); ++k) {
+      top = std::max(top, ratio[group[k]]);
+      for (int i = 0; i < 4; ++i) {
+        const std::uint32_t n = dt_.neighbor(group[k], i);
+        if (!state_[n].removed && outside[n] && !grouped[n]) {
+          grouped[n] = 1;
+          group.push_back(n);
+        }
+      }
+    }
+    groups.emplace_back(top, std::move(group));
+  }
+  std::sort(groups.begin(), groups.end(), [](const auto& x, const auto& y) {
+    return x.first != y.first ? x.first > y.first : x.second[0] < y.second[0];
+  });
+  double work = 0.0;
+  for (auto& g : groups) {
+    if ((work += double(nc)) > options_.carve_budget)
+      break;
+    std::vector<std::uint32_t>& set = g.second;
+    for (const std::uint32_t c : set)
+      in_set[c] = 1;
+    const bool ok = removableAsSet(set, in_set);
+    for (const std::uint32_t c : g.second)
+      in_set[c] = 0;
+    if (!ok)
+      continue;
+    for (const std::uint32_t c : set) {
+      markRemoved(c);
+      ++state_[c].stamp;
+    }
+    for (const std::uint32_t c : set)
+      for (int i = 0; i < 4; ++i)
+        ++state_[dt_.neighbor(c, i)].stamp;
+    ++carved_sets_;
+    carved_cells_ += set.size();
+  }
+}
+
 void
 Constrictor::fillResult(ConstrictionResult& result) const
 {
@@ -458,6 +726,8 @@ Constrictor::fillResult(ConstrictionResult& result) const
   result.removed_two_face = two_face_;
   result.removed_continuation = continuation_;
   result.removed_refinement = refined_;
+  result.carved_sets = carved_sets_;
+  result.carved_cells = carved_cells_;
   long double six_volume = 0.0L;
   for (std::uint32_t c = 0; c < dt_.numCells(); ++c) {
     if (state_[c].removed)

@@ -104,6 +104,14 @@ localSpacing(const double* xyz, std::size_t n, std::size_t k, const std::vector<
       points.insert(points.end(), xyz + 3 * i, xyz + 3 * i + 3);
       id.push_back(i);
     }
+  // Squared distances of coordinates near 2^+-500 leave double's range:
+  // search at unit scale (a power of two, exact) and scale back.
+  double largest = 0.0;
+  for (const double x : points)
+    largest = std::max(largest, std::fabs(x));
+  const int scale = largest > 0.0 && std::isfinite(largest) ? std::ilogb(largest) : 0;
+  for (double& x : points)
+    x = std::ldexp(x, -scale);
   const std::size_t m = id.size();
   if (m < 2 || k == 0)
     return spacing;
@@ -123,16 +131,14 @@ localSpacing(const double* xyz, std::size_t n, std::size_t k, const std::vector<
     double sum = 0.0;
     for (std::size_t j = 1; j < kk; ++j)
       sum += std::sqrt(d2[i * kk + j]);
-    spacing[id[i]] = sum / double(kk - 1);
+    spacing[id[i]] = std::ldexp(sum / double(kk - 1), scale);
   }
   return spacing;
 }
 
-RemovalKey
-removalKeyFor(SelectionRule rule, const Delaunay3D& dt, std::size_t k)
+std::shared_ptr<const std::vector<double>>
+vertexSpacing(const Delaunay3D& dt, std::size_t k)
 {
-  if (rule != SelectionRule::ScaledCap)
-    return RemovalKey(rule, nullptr);
   const std::size_t n = dt.numPoints();
   std::vector<double> xyz(3 * n);
   std::vector<bool> duplicate(n, false);
@@ -140,8 +146,13 @@ removalKeyFor(SelectionRule rule, const Delaunay3D& dt, std::size_t k)
     duplicate[d.first] = true;
   for (std::uint32_t i = 0; i < n; ++i)
     std::copy(dt.point(i), dt.point(i) + 3, &xyz[3 * std::size_t(i)]);
-  return RemovalKey(
-      rule, std::make_shared<const std::vector<double>>(localSpacing(xyz.data(), n, k, duplicate)));
+  return std::make_shared<const std::vector<double>>(localSpacing(xyz.data(), n, k, duplicate));
+}
+
+RemovalKey
+removalKeyFor(SelectionRule rule, const Delaunay3D& dt, std::size_t k)
+{
+  return RemovalKey(rule, rule == SelectionRule::ScaledCap ? vertexSpacing(dt, k) : nullptr);
 }
 
 double

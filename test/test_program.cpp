@@ -154,7 +154,7 @@ TEST(Program, SelectionRules)
   ASSERT_EQ(run("--stats " + stats + " " + kData + "/bunny.pcd " + tmp("r.ply")), 0);
   EXPECT_NE(readAll(stats).find("\"rule\":\"cap\""), std::string::npos) << readAll(stats);
   for (const char* rule : {"gamma", "cap", "scaled_cap"}) {
-    ASSERT_EQ(run(std::string("--refine --rule ") + rule + " --stats " + stats + " " + kData +
+    ASSERT_EQ(run(std::string("--no-refine --rule ") + rule + " --stats " + stats + " " + kData +
                   "/lamppost.pcd " + tmp("r.ply")),
               0)
         << rule;

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,15 @@ struct ConstrictionOptions
    * that lowers the surface area, the largest drop first (DESIGN §1.2b);
    * after the continuation, if both are on. */
   bool refine = false;
+  /** \brief With refine: first remove, each as one set, the connected
+   * groups of cells next to the surface whose circumradius exceeds
+   * outside_ratio times the local spacing of their vertices, where the result
+   * is still a Hamilton polyhedron (DESIGN §1.2b, "label, carve as a set");
+   * spacing per vertex id (localSpacing()); empty: this step is skipped. */
+  std::shared_ptr<const std::vector<double>> spacing;
+  double outside_ratio = 2.0;
+  /** \brief Bound on the set carving's work: sets tried times cells. */
+  double carve_budget = 1e9;
 
   /** \brief Called now and then with the stage ("constriction") and the
    * fraction of vertices on the hull; returning false cancels cleanly. */
@@ -67,6 +77,8 @@ struct ConstrictionResult
   std::size_t removed_two_face = 0;     ///< cells removed with two hull faces
   std::size_t removed_continuation = 0; ///< of the two-face ones, after completion
   std::size_t removed_refinement = 0;   ///< of the two-face ones, by the refinement
+  std::size_t carved_sets = 0;          ///< labelled outside sets removed whole
+  std::size_t carved_cells = 0;         ///< cells in them
   std::size_t removed_gamma = 0;        ///< cells removed by the γ(c) augmentation
   double gamma_c = 0.0;                 ///< the graph parameter c at the end
 

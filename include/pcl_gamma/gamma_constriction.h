@@ -181,9 +181,13 @@ public:
     return rule_;
   }
 
-  /** \brief After every point is on the surface, remove tetrahedra with two
-   * surface faces while that lowers the surface area (default off: on the
-   * shared models it changed the distance to the true surface by under 1 %). */
+  /** \brief After every point is on the surface, refine it (default on):
+   * remove, each as one set, the groups of tetrahedra next to the surface
+   * whose circumsphere is more than twice the local point spacing, where the
+   * result is still closed, genus 0 and through every point; then flip
+   * surface edges inward while that lowers the area (DESIGN §1.2b). On the
+   * bunny this took the mean distance to the true surface from 0.0008 to
+   * 0.00012 of the diagonal (README). */
   void
   setRefinement(bool on)
   {
@@ -264,7 +268,7 @@ private:
   double continuation_threshold_ = -std::numeric_limits<double>::infinity();
   pcl_gamma::SelectionRule rule_ = pcl_gamma::SelectionRule::Cap;
   std::size_t spacing_neighbours_ = 10;
-  bool refine_ = false;
+  bool refine_ = true;
   ProgressCallback progress_;
   Status status_;
   std::vector<Tetrahedron> interior_;

@@ -36,8 +36,9 @@ struct ReconstructionOptions
   /** \brief The neighbours whose mean distance is a point's local spacing,
    * for SelectionRule::ScaledCap. */
   std::size_t spacing_neighbours = 10;
-  /** \brief See ConstrictionOptions::refine. */
-  bool refine = false;
+  /** \brief See ConstrictionOptions::refine (on: the labelled sets and the
+   * area-lowering flips, with the local spacing of spacing_neighbours). */
+  bool refine = true;
   /** \brief See ConstrictionOptions::continuation_threshold (off by default). */
   double continuation_threshold = -std::numeric_limits<double>::infinity();
   /** \brief Called with the stage ("delaunay", "constriction") and the

@@ -79,6 +79,13 @@ public:
     return rule_;
   }
 
+  /** The spacing the key uses (null unless ScaledCap). */
+  const std::shared_ptr<const std::vector<double>>&
+  spacing() const
+  {
+    return spacing_;
+  }
+
   double
   face(const double* a,
        const double* b,
@@ -100,6 +107,11 @@ private:
   SelectionRule rule_ = SelectionRule::Gamma;
   std::shared_ptr<const std::vector<double>> spacing_;
 };
+
+/** \brief localSpacing() of the vertices of \a dt, per vertex id
+ * (duplicates are neither measured nor neighbours; their spacing is 0). */
+std::shared_ptr<const std::vector<double>>
+vertexSpacing(const Delaunay3D& dt, std::size_t k);
 
 /** \brief The key of \a rule for the vertices of \a dt: for ScaledCap the
  * local spacing over \a k neighbours among the vertices (duplicates are
