@@ -427,7 +427,7 @@ Constrictor::run()
   // DESIGN §1.2b: once every vertex is on the hull, two-face removals that
   // lower the area, the largest drop first; every vertex stays on the hull.
   if (completed && options_.refine) {
-    if (options_.spacing)
+    if (options_.spacing || options_.spacing_neighbours > 0)
       carveLabelledSets();
     refining_ = true;
     heap_.clear();
@@ -656,7 +656,10 @@ Constrictor::removableAsSet(std::vector<std::uint32_t>& set, std::vector<char>& 
 void
 Constrictor::carveLabelledSets()
 {
-  const std::vector<double>& s = *options_.spacing;
+  // Measured only now: most of the time the constriction never gets here.
+  const std::shared_ptr<const std::vector<double>> spacing =
+      options_.spacing ? options_.spacing : vertexSpacing(dt_, options_.spacing_neighbours);
+  const std::vector<double>& s = *spacing;
   const std::uint32_t nc = static_cast<std::uint32_t>(dt_.numCells());
   std::vector<double> ratio(nc, 0.0);
   std::vector<char> outside(nc, 0);

@@ -56,9 +56,8 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
   copt.key = removalKeyFor(options.rule, dt, options.spacing_neighbours);
   copt.continuation_threshold = options.continuation_threshold;
   copt.refine = options.refine;
-  if (options.refine)
-    copt.spacing = copt.key.spacing() ? copt.key.spacing()
-                                      : vertexSpacing(dt, options.spacing_neighbours);
+  copt.spacing = copt.key.spacing(); // null unless scaled_cap: measured when needed
+  copt.spacing_neighbours = options.spacing_neighbours;
   if (options.progress)
     copt.progress = [&](const char* stage, double fraction) {
       return options.progress(stage, fraction);

@@ -38,8 +38,10 @@ struct ConstrictionOptions
    * groups of cells next to the surface whose circumradius exceeds
    * outside_ratio times the local spacing of their vertices, where the result
    * is still a Hamilton polyhedron (DESIGN §1.2b, "label, carve as a set");
-   * spacing per vertex id (localSpacing()); empty: this step is skipped. */
+   * spacing per vertex id (vertexSpacing()); empty: measured over
+   * spacing_neighbours neighbours when needed (0: this step is skipped). */
   std::shared_ptr<const std::vector<double>> spacing;
+  std::size_t spacing_neighbours = 10;
   double outside_ratio = 2.0;
   /** \brief Bound on the set carving's work: sets tried times cells. */
   double carve_budget = 1e9;
