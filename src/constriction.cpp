@@ -6,6 +6,7 @@
 // hull bookkeeping, removability, and the greedy loop over a heap of
 // removable hull cells with lazy invalidation.
 
+#include "face_sphere.h"
 #include "hull_check.h"
 #include "signed_volume.h"
 
@@ -125,26 +126,6 @@ private:
   std::vector<HeapEntry> a_;
 };
 
-/** Scales the given vectors (null: skipped) by one power of two 2^-k so
- * that the largest coordinate is about 1; returns k. Exact. */
-int
-unitScale(double* u, double* v, double* w)
-{
-  double largest = 0.0;
-  for (const double* x : {u, v, w})
-    if (x)
-      for (int j = 0; j < 3; ++j)
-        largest = std::max(largest, std::fabs(x[j]));
-  if (!(largest > 0.0) || !std::isfinite(largest))
-    return 0;
-  const int k = std::ilogb(largest);
-  for (double* x : {u, v, w})
-    if (x)
-      for (int j = 0; j < 3; ++j)
-        x[j] = std::ldexp(x[j], -k);
-  return k;
-}
-
 class Constrictor
 {
 public:
@@ -208,7 +189,7 @@ private:
     const double* d = dt_.point(dt_.vertex(c, f[2]));
     double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
     double v[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-    const int k = unitScale(u, v, nullptr);
+    const int k = detail::unitScale({u, v});
     const double w[3] = {
         u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
     return std::ldexp(0.5 * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]), 2 * k);
@@ -492,7 +473,7 @@ Constrictor::circumradius(std::uint32_t c) const
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       e[i][j] = dt_.point(dt_.vertex(c, i + 1))[j] - a[j];
-  const int k = unitScale(e[0], e[1], e[2]); // degree 3 below: keep it in range
+  const int k = detail::unitScale({e[0], e[1], e[2]}); // degree 3 below: keep it in range
   // The circumcentre o (relative to a) solves 2 e_i . o = |e_i|^2.
   const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
                      e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +

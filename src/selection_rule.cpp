@@ -2,9 +2,10 @@
  * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
  * SPDX-License-Identifier: BSD-3-Clause
  */
-// The selection rules' keys (DESIGN §1.2b). Like the γ-indicator they rank
-// and decide nothing combinatorial: plain floating point, relative to one
-// vertex, scaled by a power of two.
+// The selection rules' keys (DESIGN §1.2b), from the circumsphere of the
+// cell seen from its face (face_sphere.h), and the local spacing.
+
+#include "face_sphere.h"
 
 #include <pcl_gamma/constriction.h>
 #include <pcl_gamma/delaunay3d.h>
@@ -47,50 +48,16 @@ parseSelectionRule(const std::string& name, SelectionRule& rule)
 double
 capHeight(const double* a, const double* b, const double* c, const double* d)
 {
-  double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  double e[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-  double largest = 0.0;
-  for (const double* x : {u, v, e})
-    for (int j = 0; j < 3; ++j)
-      largest = std::max(largest, std::fabs(x[j]));
-  if (!(largest > 0.0) || !std::isfinite(largest))
-    return 0.0;
-  const int k = std::ilogb(largest);
-  for (double* x : {u, v, e})
-    for (int j = 0; j < 3; ++j)
-      x[j] = std::ldexp(x[j], -k);
-  auto dot = [](const double* x, const double* y) {
-    return x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
-  };
-  auto cross = [](const double* x, const double* y, double* z) {
-    z[0] = x[1] * y[2] - x[2] * y[1];
-    z[1] = x[2] * y[0] - x[0] * y[2];
-    z[2] = x[0] * y[1] - x[1] * y[0];
-  };
-  double w[3];
-  cross(u, v, w);
-  const double ww = dot(w, w);
-  if (!(ww > 0.0))
+  const detail::FaceSphere f = detail::faceSphere(a, b, c, d);
+  if (!f.valid)
     return 0.0; // a degenerate face: no circle
-  const double uu = dot(u, u), vv = dot(v, v);
-  const double s[3] = {uu * v[0] - vv * u[0], uu * v[1] - vv * u[1], uu * v[2] - vv * u[2]};
-  double m[3];
-  cross(s, w, m);
-  for (double& x : m)
-    x /= 2.0 * ww;
-  const double r2 = dot(m, m);
-  // As in gammaIndicator(): t the distance of d from plane(abc), the
-  // circumcentre at signed height h = q / (2t) towards d, R^2 = r^2 + h^2.
-  const double t = std::fabs(dot(e, w)) / std::sqrt(ww);
-  const double dm[3] = {e[0] - m[0], e[1] - m[1], e[2] - m[2]};
-  const double q = dot(dm, dm) - r2;
-  if (!(t > 0.0))
-    return q < 0.0 ? std::numeric_limits<double>::infinity() : (q > 0.0 ? 0.0 : std::sqrt(r2));
-  const double h = q / (2.0 * t), R = std::sqrt(r2 + h * h);
+  if (!(f.t > 0.0))
+    return f.q < 0.0 ? std::numeric_limits<double>::infinity()
+                     : (f.q > 0.0 ? 0.0 : std::sqrt(f.r2));
+  const double h = f.q / (2.0 * f.t), R = std::sqrt(f.r2 + h * h);
   // R - h without cancellation when h > 0: (R^2 - h^2) / (R + h) = r^2 / (R + h).
-  const double cap = h > 0.0 ? r2 / (R + h) : R - h;
-  return std::ldexp(cap, k);
+  const double cap = h > 0.0 ? f.r2 / (R + h) : R - h;
+  return std::ldexp(cap, f.scale);
 }
 
 std::vector<double>
