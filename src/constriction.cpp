@@ -543,7 +543,7 @@ Constrictor::linkIsOneCycle(std::uint32_t v,
     if (ends[k] != ends[k + 1] || (k + 2 < ends.size() && ends[k + 2] == ends[k]))
       return false;
   std::size_t steps = 1;
-  std::uint32_t prev = link[0].first, at = link[0].second;
+  std::uint32_t at = link[0].second;
   std::vector<char> used(link.size(), 0);
   used[0] = 1;
   while (at != link[0].first) {
@@ -551,7 +551,6 @@ Constrictor::linkIsOneCycle(std::uint32_t v,
     for (std::size_t k = 0; k < link.size() && !moved; ++k)
       if (!used[k] && (link[k].first == at || link[k].second == at)) {
         used[k] = 1;
-        prev = at;
         at = link[k].first == at ? link[k].second : link[k].first;
         moved = true;
         ++steps;
@@ -559,7 +558,6 @@ Constrictor::linkIsOneCycle(std::uint32_t v,
     if (!moved)
       return false;
   }
-  (void)prev;
   return steps == link.size();
 }
 
