@@ -1,4 +1,5 @@
-# pcl_gamma_bench: timing and memory of Delaunay3D, optionally against CGAL.
+# pcl_gamma_bench: timing and memory of Delaunay3D, optionally against CGAL,
+# and the fidelity bench (`compare`, against CGAL's advancing front).
 # See bench/README.md.
 
 # CGAL is optional: without it the benchmark still builds and --vs-cgal says
@@ -8,13 +9,13 @@ find_package(CGAL QUIET)
 
 add_library(pcl_gamma_bench_cgal_peer STATIC cgal_peer.cpp)
 if(CGAL_FOUND)
-  message(STATUS "pcl_gamma_bench: CGAL ${CGAL_VERSION} found, --vs-cgal enabled")
+  message(STATUS "pcl_gamma_bench: CGAL ${CGAL_VERSION} found, --vs-cgal and compare's afsr enabled")
   target_link_libraries(pcl_gamma_bench_cgal_peer PRIVATE CGAL::CGAL)
   target_compile_definitions(pcl_gamma_bench_cgal_peer PRIVATE PCL_GAMMA_BENCH_HAVE_CGAL=1)
   # CGAL's headers are found under system include directories, so their own
   # warnings are not reported; our warnings apply to cgal_peer.cpp itself.
 else()
-  message(STATUS "pcl_gamma_bench: CGAL not found, --vs-cgal disabled")
+  message(STATUS "pcl_gamma_bench: CGAL not found, --vs-cgal and compare's afsr disabled")
 endif()
 target_compile_options(pcl_gamma_bench_cgal_peer PRIVATE ${PCL_GAMMA_WARNINGS})
 
@@ -23,6 +24,12 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Release")
     "its timings are not representative")
 endif()
 
-add_executable(pcl_gamma_bench main.cpp reconstruct.cpp distance.cpp)
-target_link_libraries(pcl_gamma_bench PRIVATE pcl_gamma pcl_gamma_bench_cgal_peer)
+# `compare` judges meshes with the test suite's own Hamilton validator
+# (test/hamilton_validator.cpp, which needs Boost.Multiprecision and the
+# library's private headers).
+add_executable(pcl_gamma_bench main.cpp reconstruct.cpp distance.cpp mesh_distance.cpp
+  compare.cpp ${PROJECT_SOURCE_DIR}/test/hamilton_validator.cpp)
+target_include_directories(pcl_gamma_bench PRIVATE ${PROJECT_SOURCE_DIR}/test
+  ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(pcl_gamma_bench PRIVATE pcl_gamma pcl_gamma_bench_cgal_peer Boost::headers)
 target_compile_options(pcl_gamma_bench PRIVATE ${PCL_GAMMA_WARNINGS})

@@ -4,12 +4,15 @@
  */
 #pragma once
 
-// The reference implementation the benchmark compares against: CGAL's
-// Delaunay_triangulation_3. Only bench/cgal_peer.cpp includes CGAL headers; it
-// is compiled with CGAL when CMake finds it and as a stub otherwise, so the
-// benchmark builds either way.
+// The reference implementations the benchmark compares against: CGAL's
+// Delaunay_triangulation_3 and its Advancing Front Surface Reconstruction.
+// Only bench/cgal_peer.cpp includes CGAL headers; it is compiled with CGAL
+// when CMake finds it and as a stub otherwise, so the benchmark builds either
+// way.
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -75,5 +78,22 @@ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/**
+ * \brief CGAL's Advancing Front Surface Reconstruction with its default
+ * parameters (radius_ratio_bound 5, beta 0.52), on the
+ * Exact_predicates_inexact_constructions_kernel:
+ * `CGAL::advancing_front_surface_reconstruction(points.begin(), points.end(),
+ * std::back_inserter(facets))`. \a facets index the points of \a xyz (x,y,z
+ * triples); of exact duplicates CGAL keeps one, whichever it inserted first.
+ * \a seconds is the wall time of that call alone (the points are converted to
+ * Point_3 before). False with \a error set if CGAL threw, or when the
+ * benchmark was built without CGAL.
+ */
+bool
+cgalAdvancingFront(const std::vector<double>& xyz,
+                   std::vector<std::array<std::uint32_t, 3>>& facets,
+                   double& seconds,
+                   std::string& error);
 
 } // namespace pcl_gamma_bench

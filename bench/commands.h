@@ -17,4 +17,11 @@ runReconstruct(int argc, char** argv);
 int
 runDistance(int argc, char** argv);
 
+/** \brief `pcl_gamma_bench compare POINTS.xyz TRUTH.off|.obj [--samples K]
+ * [--rules gamma,cap,scaled_cap] [--refine] [--out-dir DIR] [--no-afsr]`: the
+ * fidelity bench; each selection rule of reconstruct() and CGAL's advancing
+ * front on the same points, one JSON line each. */
+int
+runCompare(int argc, char** argv);
+
 } // namespace pcl_gamma_bench

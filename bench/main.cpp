@@ -82,7 +82,14 @@ const char* const kUsage =
     "  pcl_gamma_bench distance TRUTH.off|.obj POINTS.xyz [--continue T] [--samples K]\n"
     "                                  [--no-augment] [--step S]\n"
     "      Reconstruct POINTS (continuation threshold T, default off) and print the\n"
-    "      sampled Hausdorff and mean distances to the mesh TRUTH as one JSON line.\n";
+    "      sampled Hausdorff and mean distances to the mesh TRUTH as one JSON line.\n"
+    "  pcl_gamma_bench compare POINTS.xyz TRUTH.off|.obj [--samples K]\n"
+    "                  [--rules gamma,cap,scaled_cap] [--refine] [--out-dir DIR] [--no-afsr]\n"
+    "      The fidelity bench: reconstruct() with each rule and (with CGAL) the\n"
+    "      advancing front on the same points; one JSON line per method: validity\n"
+    "      (Hamilton validator, border/non-manifold edges, components, points\n"
+    "      missed), distances to TRUTH, large faces, seconds. --out-dir: write\n"
+    "      DIR/<stem>_<method>.ply.\n";
 
 int
 fail(const std::string& message)
@@ -537,6 +544,8 @@ main(int argc, char** argv)
       return pcl_gamma_bench::runReconstruct(argc, argv);
     if (command == "distance")
       return pcl_gamma_bench::runDistance(argc, argv);
+    if (command == "compare")
+      return pcl_gamma_bench::runCompare(argc, argv);
     if (command == "--help" || command == "-h" || command == "help") {
       std::fputs(kUsage, stdout);
       return 0;

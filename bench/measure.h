@@ -99,4 +99,26 @@ jsonNumber(double x)
   return buf;
 }
 
+/** \brief \a s as a JSON string literal, quotes included. */
+inline std::string
+jsonString(const std::string& s)
+{
+  std::string out = "\"";
+  for (const char ch : s) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += ch;
+    }
+    else if (c < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    }
+    else
+      out += ch;
+  }
+  return out + "\"";
+}
+
 } // namespace pcl_gamma_bench
