@@ -28,8 +28,10 @@ namespace pcl
  * Builds a closed, genus-0, outward-oriented triangle mesh that passes
  * through every (distinct, finite) input point: the exact 3D Delaunay
  * tetrahedrization of the points is carved from the convex hull inwards, one
- * hull tetrahedron at a time in order of the gamma-indicator, until every
- * point is on the surface. No normals and no density parameter are needed.
+ * hull tetrahedron at a time in the order of a selection rule (by default
+ * the largest circumsphere cap first; the paper's gamma-indicator with
+ * setSelectionRule()), until every point is on the surface, then refined.
+ * No normals and no density parameter are needed.
  * When the carving locks with points still inside, the mesh is returned as
  * it is and getStatus() says so and lists them.
  *
@@ -145,8 +147,9 @@ public:
   }
 
   /** \brief After every point is on the surface, go on removing tetrahedra
-   * with two surface faces whose key (a sum of two gamma-indicators, in
-   * [-2, 2]) is below \a threshold. -infinity (default) turns it off; the
+   * with two surface faces whose key is below \a threshold (the rule's key:
+   * for Gamma a sum of two gamma-indicators, in [-2, 2]; for the cap rules
+   * minus the larger cap). -infinity (default) turns it off; the
    * measurements in bench/README.md found no threshold that brings meshes
    * closer to the true surface. */
   void
