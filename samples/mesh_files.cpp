@@ -9,7 +9,6 @@
 #include "mesh_files.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cfloat>
 #include <charconv>
 #include <cmath>
@@ -151,13 +150,7 @@ writeStl(std::ostream& out, const MeshData& m)
 bool
 meshFormatOf(const std::string& path, MeshFormat& format)
 {
-  const std::size_t dot = path.find_last_of('.');
-  if (dot == std::string::npos || path.find_first_of("/\\", dot) != std::string::npos)
-    return false;
-  std::string e = path.substr(dot);
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) {
-    return static_cast<char>(std::tolower(c));
-  });
+  const std::string e = lowerExtension(path);
   static const struct
   {
     const char* extension;

@@ -18,9 +18,6 @@
 
 namespace pcl_gamma_samples
 {
-namespace
-{
-
 std::string
 lowerExtension(const std::string& path)
 {
@@ -33,8 +30,6 @@ lowerExtension(const std::string& path)
   });
   return e;
 }
-
-} // namespace
 
 const char*
 precisionName(Precision p)

@@ -23,6 +23,10 @@ enum class Precision
   Float64  ///< doubles: text formats, double fields, 32- and 64-bit integers
 };
 
+/** The extension of \a path with its dot, in lower case ("" when none). */
+std::string
+lowerExtension(const std::string& path);
+
 /** "float" or "double". */
 const char*
 precisionName(Precision p);

@@ -207,13 +207,11 @@ private:
   }
 
   /** DESIGN §1.2, §1.2b: the key of a cell whose hull faces are \a mask
-   * (one or two faces), combined as the rule says; in the refinement, the
-   * change of area. */
+   * (one or two faces), combined as the rule says (the refinement keys by
+   * areaChange() instead, in push()). */
   double
   removalKey(std::uint32_t c, unsigned mask) const
   {
-    if (refining_)
-      return areaChange(c, mask);
     double key = 0.0;
     bool first = true;
     for (int i = 0; i < 4; ++i)
@@ -239,13 +237,14 @@ private:
   }
 
   /** The hull faces of the present cell c, oriented outwards (the reverse of
-   * each face's orientation towards its opposite vertex). */
+   * each face's orientation towards its opposite vertex); with \a in_set,
+   * as if the cells flagged there were removed too. */
   template <class Out>
   void
-  hullTrianglesOf(std::uint32_t c, Out& out) const
+  hullTrianglesOf(std::uint32_t c, Out& out, const std::vector<char>* in_set = nullptr) const
   {
     for (int i = 0; i < 4; ++i)
-      if (state_[dt_.neighbor(c, i)].removed) {
+      if (state_[dt_.neighbor(c, i)].removed || (in_set && (*in_set)[dt_.neighbor(c, i)])) {
         const int* f = kFaceTowards[i];
         out.push_back({dt_.vertex(c, f[0]), dt_.vertex(c, f[2]), dt_.vertex(c, f[1])});
       }
@@ -569,24 +568,17 @@ bool
 Constrictor::surfaceIsSphere(const std::vector<char>& in_set) const
 {
   std::vector<std::array<std::uint32_t, 3>> triangles;
+  for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
+    if (!state_[c].removed && !in_set[c])
+      hullTrianglesOf(c, triangles, &in_set);
   std::vector<char> seen(dt_.numPoints(), 0);
   std::size_t covered = 0;
-  for (std::uint32_t c = 0; c < dt_.numCells(); ++c) {
-    if (state_[c].removed || in_set[c])
-      continue;
-    for (int i = 0; i < 4; ++i) {
-      const std::uint32_t n = dt_.neighbor(c, i);
-      if (state_[n].removed || in_set[n]) {
-        const int* f = kFaceTowards[i];
-        triangles.push_back({dt_.vertex(c, f[0]), dt_.vertex(c, f[2]), dt_.vertex(c, f[1])});
-        for (const std::uint32_t v : triangles.back())
-          if (!seen[v]) {
-            seen[v] = 1;
-            ++covered;
-          }
+  for (const auto& t : triangles)
+    for (const std::uint32_t v : t)
+      if (!seen[v]) {
+        seen[v] = 1;
+        ++covered;
       }
-    }
-  }
   return covered == dt_.numVertices() && detail::isClosedSphere(triangles, nullptr);
 }
 
