@@ -53,6 +53,8 @@ add_library(pcl_gamma SHARED
   src/directed_edges.cpp
   src/hull_check.cpp
   src/constriction.cpp
+  src/cell_labels.cpp
+  src/inflation.cpp
   src/simplex_meet.cpp
   src/uniform_grid.cpp
   src/surface.cpp

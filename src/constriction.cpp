@@ -387,18 +387,39 @@ Constrictor::run()
     result.message = "the tetrahedrization was not built: " + dt_.status().message;
     return result;
   }
-  // The convex hull: infinite cells are outside from the start.
-  for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
-    if (dt_.isInfinite(c)) {
-      markRemoved(c);
-      std::uint32_t t[3];
-      dt_.hullTriangle(c, t);
-      for (const std::uint32_t v : t)
-        markOnHull(v);
+  if (options_.initial_solid) {
+    // A given solid: every other cell is outside; a vertex is on the hull
+    // when it is in both.
+    const std::vector<char>& solid = *options_.initial_solid;
+    std::vector<char> in_solid(dt_.numPoints(), 0), outside(dt_.numPoints(), 0);
+    for (std::uint32_t c = 0; c < dt_.numCells(); ++c) {
+      if (!solid[c])
+        markRemoved(c);
+      for (int i = 0; i < 4; ++i)
+        if (dt_.vertex(c, i) != kInf)
+          (solid[c] ? in_solid : outside)[dt_.vertex(c, i)] = 1;
     }
-  for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
-    if (dt_.isInfinite(c))
-      push(dt_.neighbor(c, dt_.infiniteIndex(c)));
+    for (std::uint32_t v = 0; v < dt_.numPoints(); ++v)
+      if (in_solid[v] && outside[v])
+        markOnHull(v);
+    for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
+      if (solid[c] && hullFaces(c))
+        push(c);
+  }
+  else {
+    // The convex hull: infinite cells are outside from the start.
+    for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
+      if (dt_.isInfinite(c)) {
+        markRemoved(c);
+        std::uint32_t t[3];
+        dt_.hullTriangle(c, t);
+        for (const std::uint32_t v : t)
+          markOnHull(v);
+      }
+    for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
+      if (dt_.isInfinite(c))
+        push(dt_.neighbor(c, dt_.infiniteIndex(c)));
+  }
 
   std::size_t steps = 0;
   bool completed = hull_vertices_ == dt_.numVertices();
@@ -467,33 +488,11 @@ Constrictor::drain(ConstrictionResult& result, bool& completed, std::size_t& ste
 double
 Constrictor::circumradius(std::uint32_t c) const
 {
-  const double* a = dt_.point(dt_.vertex(c, 0));
-  double e[3][3];
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      e[i][j] = dt_.point(dt_.vertex(c, i + 1))[j] - a[j];
-  const int k = detail::unitScale({e[0], e[1], e[2]}); // degree 3 below: keep it in range
-  // The circumcentre o (relative to a) solves 2 e_i . o = |e_i|^2.
-  const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
-                     e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
-                     e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
-  if (!(det != 0.0))
-    return std::numeric_limits<double>::infinity();
-  double r[3];
-  for (int i = 0; i < 3; ++i)
-    r[i] = 0.5 * (e[i][0] * e[i][0] + e[i][1] * e[i][1] + e[i][2] * e[i][2]);
-  const double o[3] = {
-      (r[0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
-       e[0][1] * (r[1] * e[2][2] - e[1][2] * r[2]) + e[0][2] * (r[1] * e[2][1] - e[1][1] * r[2])) /
-          det,
-      (e[0][0] * (r[1] * e[2][2] - e[1][2] * r[2]) -
-       r[0] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
-       e[0][2] * (e[1][0] * r[2] - r[1] * e[2][0])) /
-          det,
-      (e[0][0] * (e[1][1] * r[2] - r[1] * e[2][1]) - e[0][1] * (e[1][0] * r[2] - r[1] * e[2][0]) +
-       r[0] * (e[1][0] * e[2][1] - e[1][1] * e[2][0])) /
-          det};
-  return std::ldexp(std::sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]), k);
+  return detail::cellCircumsphere(dt_.point(dt_.vertex(c, 0)),
+                                  dt_.point(dt_.vertex(c, 1)),
+                                  dt_.point(dt_.vertex(c, 2)),
+                                  dt_.point(dt_.vertex(c, 3)),
+                                  nullptr);
 }
 
 /** With the cells flagged in \a in_set removed too: is the link of vertex

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <limits>
 
 namespace pcl_gamma
 {
@@ -93,6 +94,46 @@ faceSphere(const double* a, const double* b, const double* c, const double* d)
   out.q = dot(dm, dm) - out.r2;
   out.valid = true;
   return out;
+}
+
+/** The circumsphere of the cell abcd: its centre (absolute coordinates) in
+ * \a centre and its radius; +infinity (and the centre unset) for a flat cell
+ * or one too far from unit size. Plain floating point at unit scale, for
+ * ranking and labelling only. */
+inline double
+cellCircumsphere(const double* a, const double* b, const double* c, const double* d, double* centre)
+{
+  double e[3][3];
+  const double* p[3] = {b, c, d};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      e[i][j] = p[i][j] - a[j];
+  const int k = unitScale({e[0], e[1], e[2]}); // degree 3 below: keep it in range
+  // The circumcentre o (relative to a) solves 2 e_i . o = |e_i|^2.
+  const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+                     e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+                     e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+  if (!(det != 0.0))
+    return std::numeric_limits<double>::infinity();
+  double r[3];
+  for (int i = 0; i < 3; ++i)
+    r[i] = 0.5 * (e[i][0] * e[i][0] + e[i][1] * e[i][1] + e[i][2] * e[i][2]);
+  const double o[3] = {
+      (r[0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+       e[0][1] * (r[1] * e[2][2] - e[1][2] * r[2]) + e[0][2] * (r[1] * e[2][1] - e[1][1] * r[2])) /
+          det,
+      (e[0][0] * (r[1] * e[2][2] - e[1][2] * r[2]) -
+       r[0] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+       e[0][2] * (e[1][0] * r[2] - r[1] * e[2][0])) /
+          det,
+      (e[0][0] * (e[1][1] * r[2] - r[1] * e[2][1]) - e[0][1] * (e[1][0] * r[2] - r[1] * e[2][0]) +
+       r[0] * (e[1][0] * e[2][1] - e[1][1] * e[2][0])) /
+          det};
+  const double radius = std::ldexp(std::sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]), k);
+  if (centre)
+    for (int j = 0; j < 3; ++j)
+      centre[j] = a[j] + std::ldexp(o[j], k);
+  return radius;
 }
 
 } // namespace detail

@@ -7,7 +7,11 @@
 
 #include <pcl_gamma/reconstruction.h>
 
+#include "inflation.h"
+
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 
 namespace pcl_gamma
 {
@@ -62,6 +66,14 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
     copt.progress = [&](const char* stage, double fraction) {
       return options.progress(stage, fraction);
     };
+  if (std::getenv("PCL_GAMMA_INFLATE")) {
+    const detail::CellLabels labels = detail::labelCells(dt);
+    detail::Inflation inf = detail::inflate(dt, labels);
+    std::fprintf(stderr, "inflate: reached %zu of %zu, inside added %zu, outside added %zu, inside left %zu\n",
+                 inf.vertices_reached, dt.numVertices(), inf.added_inside, inf.added_outside, inf.inside_left_out);
+    if (inf.vertices_reached == dt.numVertices() || std::getenv("PCL_GAMMA_FORCE"))
+      copt.initial_solid = std::make_shared<std::vector<char>>(std::move(inf.solid));
+  }
   ConstrictionResult r = constrict(dt, copt);
   status.seconds_constriction = std::chrono::duration<double>(Clock::now() - t0).count();
   if (r.status == ConstrictionResult::Status::Locked &&

@@ -43,6 +43,10 @@ struct ConstrictionOptions
   std::shared_ptr<const std::vector<double>> spacing;
   std::size_t spacing_neighbours = 10;
   double outside_ratio = 2.0;
+  /** \brief Start from this solid (per cell: 1 inside) instead of the convex
+   * hull; it must be a ball of cells (inflate() makes one). The carving and
+   * the refinement go on from its boundary. */
+  std::shared_ptr<const std::vector<char>> initial_solid;
   /** \brief Bound on the set carving's work: sets tried times cells. */
   double carve_budget = 1e9;
 

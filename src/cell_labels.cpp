@@ -1,0 +1,235 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include "cell_labels.h"
+
+#include "face_sphere.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+namespace pcl_gamma
+{
+namespace detail
+{
+namespace
+{
+
+constexpr std::uint32_t kInf = Delaunay3D::kInfinite;
+constexpr std::uint32_t kNone = Delaunay3D::kNone;
+
+struct Sphere
+{
+  double centre[3];
+  double radius; // +infinity for a flat cell
+};
+
+double
+dot3(const double* x, const double* y)
+{
+  return x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+}
+
+/** cos of the angle between the outward normals of two spheres where they
+ * meet: (Ra^2 + Rb^2 - d^2) / (2 Ra Rb), written so that it does not
+ * overflow; 0 (undecided) when either is flat. */
+double
+meetingDepth(const Sphere& a, const Sphere& b)
+{
+  if (!std::isfinite(a.radius) || !std::isfinite(b.radius) || !(a.radius > 0.0) ||
+      !(b.radius > 0.0))
+    return 0.0;
+  double d[3];
+  for (int j = 0; j < 3; ++j)
+    d[j] = a.centre[j] - b.centre[j];
+  const double dd = std::sqrt(dot3(d, d));
+  const double x = a.radius / b.radius, y = b.radius / a.radius, z = dd / a.radius;
+  const double depth = 0.5 * (x + y - z * (dd / b.radius));
+  return std::clamp(depth, -1.0, 1.0);
+}
+
+struct Pending
+{
+  float confidence;
+  std::uint32_t cell;
+  std::uint8_t inside;
+  std::uint32_t parent;
+  std::uint8_t via;
+  bool
+  operator<(const Pending& o) const
+  {
+    if (confidence != o.confidence)
+      return confidence < o.confidence;
+    return cell > o.cell; // deterministic: the smaller id first
+  }
+};
+
+} // namespace
+
+CellLabels
+labelCells(const Delaunay3D& dt)
+{
+  const std::size_t nc = dt.numCells(), np = dt.numPoints();
+  std::vector<Sphere> sphere(nc);
+  for (std::uint32_t c = 0; c < nc; ++c) {
+    if (dt.isInfinite(c)) {
+      sphere[c].radius = std::numeric_limits<double>::infinity();
+      continue;
+    }
+    sphere[c].radius = cellCircumsphere(dt.point(dt.vertex(c, 0)),
+                                        dt.point(dt.vertex(c, 1)),
+                                        dt.point(dt.vertex(c, 2)),
+                                        dt.point(dt.vertex(c, 3)),
+                                        sphere[c].centre);
+  }
+
+  // The poles of each vertex. A hull vertex's first pole is at infinity
+  // along the sum of its hull faces' area normals.
+  std::vector<double> normal(3 * np, 0.0);
+  std::vector<char> on_hull(np, 0);
+  for (const auto& hf : dt.hullFaces()) {
+    std::uint32_t t[3];
+    dt.hullTriangle(hf.first, t);
+    const double *a = dt.point(t[0]), *b = dt.point(t[1]), *c = dt.point(t[2]);
+    double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const int k = unitScale({u, v});
+    (void)k; // a direction only
+    const double w[3] = {
+        u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    for (const std::uint32_t p : t) {
+      on_hull[p] = 1;
+      for (int j = 0; j < 3; ++j)
+        normal[3 * p + j] += w[j];
+    }
+  }
+  std::vector<std::uint32_t> pole1(np, kNone), pole2(np, kNone);
+  for (std::uint32_t c = 0; c < nc; ++c) {
+    if (dt.isInfinite(c) || !std::isfinite(sphere[c].radius))
+      continue;
+    for (int i = 0; i < 4; ++i) {
+      const std::uint32_t p = dt.vertex(c, i);
+      if (on_hull[p])
+        continue;
+      if (pole1[p] == kNone || sphere[c].radius > sphere[pole1[p]].radius)
+        pole1[p] = c;
+    }
+  }
+  // Direction from p to its first pole.
+  auto poleDirection = [&](std::uint32_t p, double* dir) {
+    if (on_hull[p]) {
+      for (int j = 0; j < 3; ++j)
+        dir[j] = normal[3 * p + j];
+    }
+    else {
+      for (int j = 0; j < 3; ++j)
+        dir[j] = sphere[pole1[p]].centre[j] - dt.point(p)[j];
+    }
+    const double n = std::sqrt(dot3(dir, dir));
+    if (n > 0.0)
+      for (int j = 0; j < 3; ++j)
+        dir[j] /= n;
+  };
+  std::vector<double> pole2_cos(np, 0.0);
+  for (std::uint32_t c = 0; c < nc; ++c) {
+    if (dt.isInfinite(c) || !std::isfinite(sphere[c].radius))
+      continue;
+    for (int i = 0; i < 4; ++i) {
+      const std::uint32_t p = dt.vertex(c, i);
+      if (!on_hull[p] && pole1[p] == kNone)
+        continue;
+      double dir[3], e[3];
+      poleDirection(p, dir);
+      for (int j = 0; j < 3; ++j)
+        e[j] = sphere[c].centre[j] - dt.point(p)[j];
+      const double ne = std::sqrt(dot3(e, e));
+      if (!(ne > 0.0))
+        continue;
+      const double cosine = dot3(e, dir) / ne;
+      if (!(cosine < 0.0))
+        continue;
+      if (pole2[p] == kNone || sphere[c].radius > sphere[pole2[p]].radius) {
+        pole2[p] = c;
+        pole2_cos[p] = cosine;
+      }
+    }
+  }
+
+  CellLabels out;
+  out.inside.assign(nc, 0);
+  out.confidence.assign(nc, -2.0f);
+  std::vector<char> done(nc, 0);
+  std::priority_queue<Pending> queue;
+  // Per vertex, the cells it is a pole of: found through the vertices of a
+  // labelled cell.
+  out.parent.assign(nc, kNone);
+  out.via.assign(nc, 9);
+  auto offer = [&](std::uint32_t c, bool inside, double confidence, std::uint32_t parent, int via) {
+    if (c == kNone || done[c] || dt.isInfinite(c))
+      return;
+    queue.push(Pending{float(confidence), c, std::uint8_t(inside), parent, std::uint8_t(via)});
+  };
+  for (std::uint32_t c = 0; c < nc; ++c) {
+    if (!dt.isInfinite(c))
+      continue;
+    done[c] = 1;
+    const int k = dt.infiniteIndex(c);
+    const std::uint32_t b = dt.neighbor(c, k);
+    if (!std::isfinite(sphere[b].radius)) {
+      offer(b, false, 0.0, c, 0);
+      continue;
+    }
+    // The half-space beyond the hull face: cos = n . (centre - a) / R, n the
+    // outward unit normal.
+    std::uint32_t t[3];
+    dt.hullTriangle(c, t);
+    const double *a = dt.point(t[0]), *p = dt.point(t[1]), *q = dt.point(t[2]);
+    const double u[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]};
+    const double v[3] = {q[0] - a[0], q[1] - a[1], q[2] - a[2]};
+    const double w[3] = {
+        u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const double nw = std::sqrt(dot3(w, w));
+    double e[3];
+    for (int j = 0; j < 3; ++j)
+      e[j] = sphere[b].centre[j] - a[j];
+    const double depth = nw > 0.0 ? std::clamp(dot3(w, e) / (nw * sphere[b].radius), -1.0, 1.0)
+                                  : 0.0;
+    offer(b, false, depth, c, 0);
+  }
+  for (std::uint32_t p = 0; p < np; ++p)
+    if (on_hull[p])
+      offer(pole2[p], true, -pole2_cos[p], p, 3);
+
+  while (!queue.empty()) {
+    const Pending e = queue.top();
+    queue.pop();
+    if (done[e.cell])
+      continue;
+    done[e.cell] = 1;
+    out.inside[e.cell] = e.inside;
+    out.confidence[e.cell] = e.confidence;
+    out.parent[e.cell] = e.parent;
+    out.via[e.cell] = e.via;
+    const Sphere& s = sphere[e.cell];
+    for (int i = 0; i < 4; ++i) {
+      const std::uint32_t n = dt.neighbor(e.cell, i);
+      if (!done[n])
+        offer(n, e.inside, meetingDepth(s, sphere[n]), e.cell, 1);
+    }
+    for (int i = 0; i < 4; ++i) {
+      const std::uint32_t p = dt.vertex(e.cell, i);
+      if (on_hull[p] || pole1[p] == kNone || pole2[p] == kNone)
+        continue;
+      const std::uint32_t other =
+          pole1[p] == e.cell ? pole2[p] : pole2[p] == e.cell ? pole1[p] : kNone;
+      if (other != kNone)
+        offer(other, !e.inside, -pole2_cos[p], e.cell, 2);
+    }
+  }
+  return out;
+}
+
+} // namespace detail
+} // namespace pcl_gamma

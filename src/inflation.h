@@ -1,0 +1,42 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+// DESIGN §1.2b, "label, carve as a set, repair", done from the inside: grow a
+// solid of Delaunay cells from the most confidently inside cell, adding the
+// cells labelled inside while each addition is a shelling step (the
+// reverse of §1.3's removals, so the solid stays a ball and its boundary a
+// sphere), then reach the vertices still outside it through the cells least
+// likely outside. Where every vertex is reached the boundary is a Hamilton
+// polyhedron. Carving the outside one cell at a time cannot peel an annular
+// pocket (around a thin stem); growing the inside, a tube, can.
+
+#include "cell_labels.h"
+
+#include <pcl_gamma/delaunay3d.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace pcl_gamma
+{
+namespace detail
+{
+
+struct Inflation
+{
+  std::vector<char> solid;           ///< per cell: in the grown solid
+  std::size_t vertices_reached = 0;  ///< vertices on its boundary
+  std::size_t added_inside = 0;      ///< cells labelled inside that were added
+  std::size_t added_outside = 0;     ///< cells labelled outside, added to reach a vertex
+  std::size_t inside_left_out = 0;   ///< cells labelled inside never added
+  int rescue_rounds = 0;             ///< rings widened to reach the last vertices
+};
+
+Inflation
+inflate(const Delaunay3D& dt, const CellLabels& labels);
+
+} // namespace detail
+} // namespace pcl_gamma
