@@ -17,7 +17,6 @@ namespace detail
 namespace
 {
 
-constexpr std::uint32_t kInf = Delaunay3D::kInfinite;
 constexpr std::uint32_t kNone = Delaunay3D::kNone;
 
 struct Sphere
@@ -55,8 +54,6 @@ struct Pending
   float confidence;
   std::uint32_t cell;
   std::uint8_t inside;
-  std::uint32_t parent;
-  std::uint8_t via;
   bool
   operator<(const Pending& o) const
   {
@@ -160,16 +157,17 @@ labelCells(const Delaunay3D& dt)
   CellLabels out;
   out.inside.assign(nc, 0);
   out.confidence.assign(nc, -2.0f);
+  out.radius.resize(nc);
+  for (std::uint32_t c = 0; c < nc; ++c)
+    out.radius[c] = float(sphere[c].radius);
   std::vector<char> done(nc, 0);
   std::priority_queue<Pending> queue;
   // Per vertex, the cells it is a pole of: found through the vertices of a
   // labelled cell.
-  out.parent.assign(nc, kNone);
-  out.via.assign(nc, 9);
-  auto offer = [&](std::uint32_t c, bool inside, double confidence, std::uint32_t parent, int via) {
+  auto offer = [&](std::uint32_t c, bool inside, double confidence) {
     if (c == kNone || done[c] || dt.isInfinite(c))
       return;
-    queue.push(Pending{float(confidence), c, std::uint8_t(inside), parent, std::uint8_t(via)});
+    queue.push(Pending{float(confidence), c, std::uint8_t(inside)});
   };
   for (std::uint32_t c = 0; c < nc; ++c) {
     if (!dt.isInfinite(c))
@@ -178,7 +176,7 @@ labelCells(const Delaunay3D& dt)
     const int k = dt.infiniteIndex(c);
     const std::uint32_t b = dt.neighbor(c, k);
     if (!std::isfinite(sphere[b].radius)) {
-      offer(b, false, 0.0, c, 0);
+      offer(b, false, 0.0);
       continue;
     }
     // The half-space beyond the hull face: cos = n . (centre - a) / R, n the
@@ -196,11 +194,11 @@ labelCells(const Delaunay3D& dt)
       e[j] = sphere[b].centre[j] - a[j];
     const double depth = nw > 0.0 ? std::clamp(dot3(w, e) / (nw * sphere[b].radius), -1.0, 1.0)
                                   : 0.0;
-    offer(b, false, depth, c, 0);
+    offer(b, false, depth);
   }
   for (std::uint32_t p = 0; p < np; ++p)
     if (on_hull[p])
-      offer(pole2[p], true, -pole2_cos[p], p, 3);
+      offer(pole2[p], true, -pole2_cos[p]);
 
   while (!queue.empty()) {
     const Pending e = queue.top();
@@ -210,13 +208,11 @@ labelCells(const Delaunay3D& dt)
     done[e.cell] = 1;
     out.inside[e.cell] = e.inside;
     out.confidence[e.cell] = e.confidence;
-    out.parent[e.cell] = e.parent;
-    out.via[e.cell] = e.via;
     const Sphere& s = sphere[e.cell];
     for (int i = 0; i < 4; ++i) {
       const std::uint32_t n = dt.neighbor(e.cell, i);
       if (!done[n])
-        offer(n, e.inside, meetingDepth(s, sphere[n]), e.cell, 1);
+        offer(n, e.inside, meetingDepth(s, sphere[n]));
     }
     for (int i = 0; i < 4; ++i) {
       const std::uint32_t p = dt.vertex(e.cell, i);
@@ -225,7 +221,7 @@ labelCells(const Delaunay3D& dt)
       const std::uint32_t other =
           pole1[p] == e.cell ? pole2[p] : pole2[p] == e.cell ? pole1[p] : kNone;
       if (other != kNone)
-        offer(other, !e.inside, -pole2_cos[p], e.cell, 2);
+        offer(other, !e.inside, -pole2_cos[p]);
     }
   }
   return out;

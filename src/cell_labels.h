@@ -27,8 +27,8 @@ struct CellLabels
   /** Per cell: how sure the label is, in [-1, 1] (the intersection depth
    * that carried it there). */
   std::vector<float> confidence;
-  std::vector<std::uint32_t> parent; // DEBUG
-  std::vector<std::uint8_t> via;     // DEBUG 0 hull 1 face 2 pole 3 hull pole
+  /** Per cell: its circumradius (+infinity for flat and infinite cells). */
+  std::vector<float> radius;
 };
 
 /**

@@ -4,12 +4,11 @@
  */
 #include "inflation.h"
 
-#include "face_sphere.h"
-
 #include <algorithm>
-#include <cmath>
+#include <array>
 #include <cstdlib>
 #include <queue>
+#include <utility>
 
 namespace pcl_gamma
 {
@@ -18,13 +17,20 @@ namespace detail
 namespace
 {
 
+constexpr std::uint32_t kInf = Delaunay3D::kInfinite;
+
+/** Smallest first: the cells labelled inside before the others, and among
+ * each, the key. */
 struct Candidate
 {
-  double key; // smallest first: -confidence inside, 2 + confidence outside
+  std::uint8_t outside;
+  float key;
   std::uint32_t cell;
   bool
-  operator<(const Candidate& o) const
+  operator<(const Candidate& o) const // std::priority_queue pops the largest
   {
+    if (outside != o.outside)
+      return outside > o.outside;
     if (key != o.key)
       return key > o.key;
     return cell > o.cell;
@@ -34,38 +40,39 @@ struct Candidate
 class Inflator
 {
 public:
-  Inflator(const Delaunay3D& dt, const CellLabels& labels)
+  Inflator(const Delaunay3D& dt, const CellLabels& labels, const InflationOptions& options)
   : dt_(dt)
   , labels_(labels)
+  , options_(options)
   , in_solid_(dt.numPoints(), 0)
+  , near_(dt.numCells(), 0)
+  , in_set_(dt.numCells(), 0)
   {
     out_.solid.assign(dt.numCells(), 0);
-    near_.assign(dt.numCells(), 0);
   }
 
   Inflation
   run()
   {
-    // The seed: the most confident inside cell (any finite cell if none).
+    // The seed: the largest circumsphere among the cells labelled inside.
     std::uint32_t seed = Delaunay3D::kNone;
-    for (std::uint32_t c = 0; c < dt_.numCells(); ++c) {
-      if (dt_.isInfinite(c))
-        continue;
-      if (labels_.inside[c] && (seed == Delaunay3D::kNone || labels_.confidence[c] > labels_.confidence[seed]))
+    for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
+      if (labels_.inside[c] && !dt_.isInfinite(c) &&
+          (seed == Delaunay3D::kNone || labels_.radius[c] > labels_.radius[seed]))
         seed = c;
-    }
     if (seed == Delaunay3D::kNone)
       return out_;
     add(seed);
     drain();
+    if (options_.fill_sets)
+      fillLeftOutSets();
     // Vertices still outside: let cells labelled outside fill dents near
     // them too (two solid faces), in widening rings.
-    for (int round = 1; round <= kRescueRings && out_.vertices_reached < dt_.numVertices();
-         ++round) {
+    for (int round = 1; round <= options_.rescue_rings && !allReached(); ++round) {
       markNearUnreached(round);
       for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
         if (near_[c] && !out_.solid[c] && !dt_.isInfinite(c))
-          heap_.push(Candidate{key(c), c});
+          offer(c);
       drain();
       ++out_.rescue_rounds;
     }
@@ -76,7 +83,21 @@ public:
   }
 
 private:
-  static constexpr int kRescueRings = 4;
+  bool
+  allReached() const
+  {
+    return out_.vertices_reached == dt_.numVertices();
+  }
+
+  /** Inside: the largest circumsphere first (deep cells before the slivers
+   * at the surface, so the front reaches the surface everywhere at about the
+   * same time and rarely closes on itself). Outside: the smallest first. */
+  void
+  offer(std::uint32_t c)
+  {
+    const bool outside = !labels_.inside[c];
+    heap_.push(Candidate{std::uint8_t(outside), outside ? labels_.radius[c] : -labels_.radius[c], c});
+  }
 
   void
   drain()
@@ -89,64 +110,11 @@ private:
       const int mask = solidFaces(e.cell);
       if (!addable(e.cell, mask))
         continue;
-      if (!labels_.inside[e.cell] && __builtin_popcount(mask) != 1 && !near_[e.cell])
+      if (e.outside && __builtin_popcount(mask) != 1 && !near_[e.cell])
         continue; // an outside cell only to reach a vertex, or near one
       add(e.cell);
     }
   }
-
-  /** near_: the cells within \a rings vertex rings of a vertex not in the
-   * solid. */
-  void
-  markNearUnreached(int rings)
-  {
-    std::vector<char> vertex_near(dt_.numPoints(), 0);
-    for (std::uint32_t v = 0; v < dt_.numPoints(); ++v)
-      vertex_near[v] = !in_solid_[v] && dt_.representative(v) == v;
-    std::fill(near_.begin(), near_.end(), 0);
-    for (int r = 0; r < rings; ++r) {
-      for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
-        for (int i = 0; i < 4; ++i) {
-          const std::uint32_t v = dt_.vertex(c, i);
-          if (v != Delaunay3D::kInfinite && vertex_near[v])
-            near_[c] = 1;
-        }
-      for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
-        if (near_[c])
-          for (int i = 0; i < 4; ++i)
-            if (dt_.vertex(c, i) != Delaunay3D::kInfinite)
-              vertex_near[dt_.vertex(c, i)] = 1;
-    }
-  }
-
-  double
-  key(std::uint32_t c)
-  {
-    static int mode = std::getenv("INFL_MODE") ? std::atoi(std::getenv("INFL_MODE")) : 0;
-    if (!labels_.inside[c])
-      return 1e300 + labels_.confidence[c];
-    double centre[3];
-    const double R = detail::cellCircumsphere(dt_.point(dt_.vertex(c, 0)), dt_.point(dt_.vertex(c, 1)),
-                                              dt_.point(dt_.vertex(c, 2)), dt_.point(dt_.vertex(c, 3)), centre);
-    if (mode == 0)
-      return -double(labels_.confidence[c]);
-    if (mode == 1)
-      return std::isfinite(R) ? -R : 0.0;
-    if (mode == 2)
-      return double(counter_++);
-    if (mode == 3) {
-      if (!have_seed_) {
-        have_seed_ = true;
-        for (int j = 0; j < 3; ++j) seed_[j] = centre[j];
-      }
-      double d2 = 0; for (int j = 0; j < 3; ++j) d2 += (centre[j] - seed_[j]) * (centre[j] - seed_[j]);
-      return std::isfinite(R) ? d2 - R * R : 1e200;
-    }
-    return 0.0;
-  }
-  double counter_ = 0;
-  bool have_seed_ = false;
-  double seed_[3];
 
   /** Bit i: the face of c opposite vertex i is on the solid's boundary. */
   int
@@ -161,7 +129,8 @@ private:
 
   /** The shelling conditions of DESIGN §1.3, seen from the other side: one
    * solid face, the opposite vertex not yet in the solid; two solid faces,
-   * the opposite edge not in the solid. */
+   * the opposite edge not in the solid. Never three or four: that would
+   * bury a vertex. */
   bool
   addable(std::uint32_t c, int mask) const
   {
@@ -192,24 +161,257 @@ private:
     for (int i = 0; i < 4; ++i) {
       const std::uint32_t n = dt_.neighbor(c, i);
       if (!out_.solid[n] && !dt_.isInfinite(n))
-        heap_.push(Candidate{key(n), n});
+        offer(n);
     }
+  }
+
+  /** near_: the cells within \a rings vertex rings of a vertex not in the
+   * solid. */
+  void
+  markNearUnreached(int rings)
+  {
+    std::vector<char> vertex_near(dt_.numPoints(), 0);
+    for (std::uint32_t v = 0; v < dt_.numPoints(); ++v)
+      vertex_near[v] = !in_solid_[v] && dt_.representative(v) == v;
+    std::fill(near_.begin(), near_.end(), 0);
+    for (int r = 0; r < rings; ++r) {
+      for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
+        for (int i = 0; i < 4; ++i) {
+          const std::uint32_t v = dt_.vertex(c, i);
+          if (v != kInf && vertex_near[v])
+            near_[c] = 1;
+        }
+      for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
+        if (near_[c])
+          for (int i = 0; i < 4; ++i)
+            if (dt_.vertex(c, i) != kInf)
+              vertex_near[dt_.vertex(c, i)] = 1;
+    }
+  }
+
+  void
+  fillLeftOutSets();
+  bool
+  linkIsOneCycle(std::uint32_t v, std::uint32_t start) const;
+  bool
+  edgeOnBoundary(std::uint32_t c, int i, int j) const;
+  bool
+  eulerUnchanged(const std::vector<std::uint32_t>& set) const;
+  /** Solid before the set on trial was made solid. */
+  bool
+  wasSolid(std::uint32_t c) const
+  {
+    return out_.solid[c] && !in_set_[c];
   }
 
   const Delaunay3D& dt_;
   const CellLabels& labels_;
+  const InflationOptions& options_;
   std::vector<char> in_solid_; // per point
   std::priority_queue<Candidate> heap_;
-  std::vector<char> near_; // per cell: may fill a dent (the rescue rings)
+  std::vector<char> near_;   // per cell: may fill a dent (the rescue rings)
+  std::vector<char> in_set_; // per cell: in the set on trial
   Inflation out_;
 };
+
+/** With the solid as it is now: is the boundary around vertex v (whose star
+ * contains the cell \a start) one cycle of edges? An empty link (v buried
+ * or not reached) is not. */
+bool
+Inflator::linkIsOneCycle(std::uint32_t v, std::uint32_t start) const
+{
+  // The star of v, from start across the faces that hold v.
+  std::vector<std::uint32_t> star{start}, stack{start};
+  while (!stack.empty()) {
+    const std::uint32_t c = stack.back();
+    stack.pop_back();
+    const int iv = dt_.indexOf(c, v);
+    for (int j = 0; j < 4; ++j) {
+      if (j == iv)
+        continue;
+      const std::uint32_t n = dt_.neighbor(c, j);
+      if (std::find(star.begin(), star.end(), n) == star.end()) {
+        star.push_back(n);
+        stack.push_back(n);
+      }
+    }
+  }
+  // Link edges: for each boundary face through v, the edge opposite v.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  for (const std::uint32_t c : star) {
+    if (!out_.solid[c])
+      continue;
+    const int iv = dt_.indexOf(c, v);
+    for (int j = 0; j < 4; ++j) {
+      if (j == iv || out_.solid[dt_.neighbor(c, j)])
+        continue;
+      std::uint32_t e[2];
+      int m = 0;
+      for (int k = 0; k < 4; ++k)
+        if (k != iv && k != j)
+          e[m++] = dt_.vertex(c, k);
+      edges.emplace_back(e[0], e[1]);
+    }
+  }
+  if (edges.size() < 3)
+    return false;
+  // One cycle: every link vertex in exactly two edges, and a walk from the
+  // first edge uses them all.
+  std::vector<std::uint32_t> ends;
+  for (const auto& e : edges) {
+    ends.push_back(e.first);
+    ends.push_back(e.second);
+  }
+  std::sort(ends.begin(), ends.end());
+  for (std::size_t i = 0; i < ends.size(); i += 2)
+    if (ends[i] != ends[i + 1] || (i + 2 < ends.size() && ends[i + 2] == ends[i]))
+      return false;
+  std::size_t walked = 1;
+  std::uint32_t prev = edges[0].first, cur = edges[0].second;
+  std::vector<char> used(edges.size(), 0);
+  used[0] = 1;
+  while (cur != edges[0].first) {
+    bool moved = false;
+    for (std::size_t k = 0; k < edges.size() && !moved; ++k) {
+      if (used[k])
+        continue;
+      if (edges[k].first == cur || edges[k].second == cur) {
+        used[k] = 1;
+        prev = cur;
+        cur = edges[k].first == cur ? edges[k].second : edges[k].first;
+        ++walked;
+        moved = true;
+      }
+    }
+    if (!moved)
+      return false;
+  }
+  (void)prev;
+  return walked == edges.size();
+}
+
+/** Is the edge (vertex(c,i), vertex(c,j)) on the boundary: are there solid
+ * and non-solid cells around it? */
+bool
+Inflator::edgeOnBoundary(std::uint32_t c, int i, int j) const
+{
+  bool solid = false, other = false;
+  dt_.anyCellAroundEdge(c, i, j, [&](std::uint32_t n) {
+    (out_.solid[n] ? solid : other) = true;
+    return solid && other;
+  });
+  return solid && other;
+}
+
+/** The set on trial has just been made solid. Does the boundary's Euler
+ * characteristic stay as it was? */
+bool
+Inflator::eulerUnchanged(const std::vector<std::uint32_t>& set) const
+{
+  long delta = 0;
+  // Faces: each face of a set cell, counted from its smaller-id side when
+  // both sides are in the set.
+  for (const std::uint32_t c : set)
+    for (int i = 0; i < 4; ++i) {
+      const std::uint32_t n = dt_.neighbor(c, i);
+      if (in_set_[n] && n < c)
+        continue;
+      const bool before = wasSolid(c) != wasSolid(n);
+      const bool after = out_.solid[c] != out_.solid[n];
+      delta += long(after) - long(before);
+    }
+  // Edges, once each.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> seen;
+  for (const std::uint32_t c : set)
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        std::uint32_t a = dt_.vertex(c, i), b = dt_.vertex(c, j);
+        if (a > b)
+          std::swap(a, b);
+        if (std::find(seen.begin(), seen.end(), std::make_pair(a, b)) != seen.end())
+          continue;
+        seen.emplace_back(a, b);
+        const bool after = edgeOnBoundary(c, i, j);
+        bool solid = false, other = false;
+        dt_.anyCellAroundEdge(c, i, j, [&](std::uint32_t n) {
+          (wasSolid(n) ? solid : other) = true;
+          return solid && other;
+        });
+        delta -= long(after) - long(solid && other);
+      }
+  // Vertices: the set's vertices are all on the boundary after (their links
+  // were checked); before, those in the solid were.
+  std::vector<std::uint32_t> vertices;
+  for (const std::uint32_t c : set)
+    for (int i = 0; i < 4; ++i)
+      vertices.push_back(dt_.vertex(c, i));
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  for (const std::uint32_t v : vertices)
+    delta += in_solid_[v] ? 0 : 1;
+  return delta == 0;
+}
+
+/** DESIGN §1.2b, "carve as a set" from the inside: each connected group of
+ * cells labelled inside that the growth left out (one cell would pinch the
+ * surface, the group together need not) is added at once when the boundary
+ * stays a closed 2-manifold of the same Euler characteristic with every
+ * vertex on it. */
+void
+Inflator::fillLeftOutSets()
+{
+  const std::size_t nc = dt_.numCells();
+  std::vector<char> grouped(nc, 0);
+  std::vector<std::uint32_t> set, stack;
+  for (std::uint32_t s = 0; s < nc; ++s) {
+    if (grouped[s] || out_.solid[s] || !labels_.inside[s] || dt_.isInfinite(s) ||
+        solidFaces(s) == 0)
+      continue;
+    set.assign(1, s);
+    stack.assign(1, s);
+    grouped[s] = 1;
+    while (!stack.empty() && set.size() <= options_.max_set_cells) {
+      const std::uint32_t c = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < 4; ++i) {
+        const std::uint32_t n = dt_.neighbor(c, i);
+        if (grouped[n] || out_.solid[n] || !labels_.inside[n] || dt_.isInfinite(n))
+          continue;
+        grouped[n] = 1;
+        set.push_back(n);
+        stack.push_back(n);
+      }
+    }
+    if (set.size() > options_.max_set_cells)
+      continue;
+    // Tentatively solid; in_set_ tells what was solid before.
+    for (const std::uint32_t c : set) {
+      out_.solid[c] = 1;
+      in_set_[c] = 1;
+    }
+    bool ok = true;
+    for (const std::uint32_t c : set)
+      for (int i = 0; i < 4 && ok; ++i)
+        ok = linkIsOneCycle(dt_.vertex(c, i), c);
+    ok = ok && eulerUnchanged(set);
+    for (const std::uint32_t c : set) {
+      out_.solid[c] = 0;
+      in_set_[c] = 0;
+    }
+    if (!ok)
+      continue;
+    for (const std::uint32_t c : set)
+      add(c);
+    ++out_.sets_filled;
+  }
+}
 
 } // namespace
 
 Inflation
-inflate(const Delaunay3D& dt, const CellLabels& labels)
+inflate(const Delaunay3D& dt, const CellLabels& labels, const InflationOptions& options)
 {
-  return Inflator(dt, labels).run();
+  return Inflator(dt, labels, options).run();
 }
 
 } // namespace detail

@@ -32,11 +32,23 @@ struct Inflation
   std::size_t added_inside = 0;      ///< cells labelled inside that were added
   std::size_t added_outside = 0;     ///< cells labelled outside, added to reach a vertex
   std::size_t inside_left_out = 0;   ///< cells labelled inside never added
+  std::size_t sets_filled = 0;       ///< groups of left-out inside cells added at once
   int rescue_rounds = 0;             ///< rings widened to reach the last vertices
 };
 
+struct InflationOptions
+{
+  /** Add the groups of cells labelled inside that the growth left out, each
+   * as one set, where that keeps a Hamilton polyhedron. */
+  bool fill_sets = true;
+  std::size_t max_set_cells = 64;
+  /** Rings of cells around a vertex not yet reached in which cells labelled
+   * outside may fill dents, widened one ring at a time up to this. */
+  int rescue_rings = 4;
+};
+
 Inflation
-inflate(const Delaunay3D& dt, const CellLabels& labels);
+inflate(const Delaunay3D& dt, const CellLabels& labels, const InflationOptions& options = {});
 
 } // namespace detail
 } // namespace pcl_gamma

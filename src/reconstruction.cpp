@@ -69,8 +69,8 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
   if (std::getenv("PCL_GAMMA_INFLATE")) {
     const detail::CellLabels labels = detail::labelCells(dt);
     detail::Inflation inf = detail::inflate(dt, labels);
-    std::fprintf(stderr, "inflate: reached %zu of %zu, inside added %zu, outside added %zu, inside left %zu\n",
-                 inf.vertices_reached, dt.numVertices(), inf.added_inside, inf.added_outside, inf.inside_left_out);
+    std::fprintf(stderr, "inflate: reached %zu of %zu, inside added %zu, outside added %zu, inside left %zu sets %zu rounds %d\n",
+                 inf.vertices_reached, dt.numVertices(), inf.added_inside, inf.added_outside, inf.inside_left_out, inf.sets_filled, inf.rescue_rounds);
     if (inf.vertices_reached == dt.numVertices() || std::getenv("PCL_GAMMA_FORCE"))
       copt.initial_solid = std::make_shared<std::vector<char>>(std::move(inf.solid));
   }
