@@ -28,8 +28,9 @@ namespace
 const char* const kUsage =
     "usage: pcl_gamma_reconstruct [options] [INPUT OUTPUT]\n"
     "  A closed, outward-oriented triangle mesh through every point of INPUT\n"
-    "  (Veltkamp's constriction of the exact Delaunay tetrahedrization,\n"
-    "  largest circumsphere cap first). Without INPUT and OUTPUT: the bundled sample\n"
+    "  (the exact Delaunay tetrahedrization's labelled inside grown as a ball;\n"
+    "  where that cannot reach every point, Veltkamp's constriction, largest\n"
+    "  circumsphere cap first). Without INPUT and OUTPUT: the bundled sample\n"
     "  bunny.pcd -> bunny_mesh.ply in the working directory.\n"
     "  INPUT:  .pcd, .ply, .obj, or .xyz (x y z per line, # comments)\n"
     "  OUTPUT: .ply (binary little-endian), .obj, .vtk or .stl\n"
@@ -43,6 +44,8 @@ const char* const kUsage =
     "  --no-auto-augment     when the carving locks, stop there instead of retrying\n"
     "                        with c lowered step by step down to -1\n"
     "  --augment-step STEP   the step of c when retrying, in (0, 1] (default 0.1)\n"
+    "  --no-inflate          carve from the convex hull only (the paper's method),\n"
+    "                        without first growing the labelled inside\n"
     "  --rule NAME           the order of removal: cap (largest circumsphere cap\n"
     "                        first, the default), gamma (the paper's gamma-indicator)\n"
     "                        or scaled_cap (the cap over the local point spacing)\n"
@@ -70,6 +73,7 @@ struct Options
   bool ply_ascii = false;
   pcl_gamma::SelectionRule rule = pcl_gamma::SelectionRule::Cap;
   bool refine = true;
+  bool inflate = true;
 };
 
 int
@@ -133,6 +137,8 @@ parse(int argc, char** argv, Options& o)
     }
     else if (a == "--no-refine")
       o.refine = false;
+    else if (a == "--no-inflate")
+      o.inflate = false;
     else if (a == "--ascii")
       o.ply_ascii = true;
     else if (a == "--progress")
@@ -199,6 +205,7 @@ jsonStats(const Run& run, const pcl_gamma_samples::FileReconstruction& f, double
     list += (i ? "," : "") + std::to_string(f.inside[i]);
   field("missed_indices", list + "]");
   field("rule", text(pcl_gamma::selectionRuleName(run.rule)));
+  field("inflated", s.inflated ? "true" : "false");
   field("c_used", num(s.c_used));
   field("cells_removed_gamma", std::to_string(s.cells_removed_gamma));
   field("precision", text(pcl_gamma_samples::precisionName(run.precision)));
@@ -253,6 +260,7 @@ main(int argc, char** argv)
   options.continuation_threshold = o.continuation;
   options.rule = o.rule;
   options.refine = o.refine;
+  options.inflate = o.inflate;
   if (o.progress)
     options.progress = [](const std::string& stage, double fraction) {
       std::fprintf(stderr, "\r%s: %3.0f%%", stage.c_str(), 100.0 * fraction);
@@ -307,6 +315,14 @@ main(int argc, char** argv)
                 status.complete() ? "complete: every point is on the mesh" : "INCOMPLETE",
                 status.seconds_delaunay,
                 status.seconds_constriction);
+    if (status.inflated)
+      std::printf("surface: the labelled inside, grown as a ball of tetrahedra\n");
+    else if (o.inflate && status.unique_points > 0)
+      std::printf("surface: the inflation reached %zu of %zu points; carved from the convex "
+                  "hull instead (--rule %s)\n",
+                  status.inflation_reached,
+                  status.unique_points,
+                  pcl_gamma::selectionRuleName(o.rule));
     if (status.c_used < 0.0)
       std::printf("the Delaunay carving locked; %zu gamma(c) tetrahedra down to c = %.2f "
                   "carried it on (%.3f s)\n",

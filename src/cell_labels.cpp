@@ -69,16 +69,27 @@ CellLabels
 labelCells(const Delaunay3D& dt)
 {
   const std::size_t nc = dt.numCells(), np = dt.numPoints();
+  // At unit scale (a power of two, exact): the labels do not change when the
+  // points are scaled by one, and nothing below over- or underflows.
+  double largest = 0.0;
+  for (std::size_t i = 0; i < 3 * np; ++i)
+    if (std::isfinite(dt.point(0)[i]))
+      largest = std::max(largest, std::fabs(dt.point(0)[i]));
+  const int scale = largest > 0.0 ? std::ilogb(largest) : 0;
+  std::vector<double> unit(3 * np);
+  for (std::size_t i = 0; i < 3 * np; ++i)
+    unit[i] = std::ldexp(dt.point(0)[i], -scale);
+  auto point = [&](std::uint32_t v) { return &unit[3 * std::size_t(v)]; };
   std::vector<Sphere> sphere(nc);
   for (std::uint32_t c = 0; c < nc; ++c) {
     if (dt.isInfinite(c)) {
       sphere[c].radius = std::numeric_limits<double>::infinity();
       continue;
     }
-    sphere[c].radius = cellCircumsphere(dt.point(dt.vertex(c, 0)),
-                                        dt.point(dt.vertex(c, 1)),
-                                        dt.point(dt.vertex(c, 2)),
-                                        dt.point(dt.vertex(c, 3)),
+    sphere[c].radius = cellCircumsphere(point(dt.vertex(c, 0)),
+                                        point(dt.vertex(c, 1)),
+                                        point(dt.vertex(c, 2)),
+                                        point(dt.vertex(c, 3)),
                                         sphere[c].centre);
   }
 
@@ -89,7 +100,7 @@ labelCells(const Delaunay3D& dt)
   for (const auto& hf : dt.hullFaces()) {
     std::uint32_t t[3];
     dt.hullTriangle(hf.first, t);
-    const double *a = dt.point(t[0]), *b = dt.point(t[1]), *c = dt.point(t[2]);
+    const double *a = point(t[0]), *b = point(t[1]), *c = point(t[2]);
     double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
     double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
     const int k = unitScale({u, v});
@@ -122,7 +133,7 @@ labelCells(const Delaunay3D& dt)
     }
     else {
       for (int j = 0; j < 3; ++j)
-        dir[j] = sphere[pole1[p]].centre[j] - dt.point(p)[j];
+        dir[j] = sphere[pole1[p]].centre[j] - point(p)[j];
     }
     const double n = std::sqrt(dot3(dir, dir));
     if (n > 0.0)
@@ -140,7 +151,7 @@ labelCells(const Delaunay3D& dt)
       double dir[3], e[3];
       poleDirection(p, dir);
       for (int j = 0; j < 3; ++j)
-        e[j] = sphere[c].centre[j] - dt.point(p)[j];
+        e[j] = sphere[c].centre[j] - point(p)[j];
       const double ne = std::sqrt(dot3(e, e));
       if (!(ne > 0.0))
         continue;
@@ -159,7 +170,7 @@ labelCells(const Delaunay3D& dt)
   out.confidence.assign(nc, -2.0f);
   out.radius.resize(nc);
   for (std::uint32_t c = 0; c < nc; ++c)
-    out.radius[c] = float(sphere[c].radius);
+    out.radius[c] = sphere[c].radius;
   std::vector<char> done(nc, 0);
   std::priority_queue<Pending> queue;
   // Per vertex, the cells it is a pole of: found through the vertices of a
@@ -183,7 +194,7 @@ labelCells(const Delaunay3D& dt)
     // outward unit normal.
     std::uint32_t t[3];
     dt.hullTriangle(c, t);
-    const double *a = dt.point(t[0]), *p = dt.point(t[1]), *q = dt.point(t[2]);
+    const double *a = point(t[0]), *p = point(t[1]), *q = point(t[2]);
     const double u[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]};
     const double v[3] = {q[0] - a[0], q[1] - a[1], q[2] - a[2]};
     const double w[3] = {
@@ -192,8 +203,8 @@ labelCells(const Delaunay3D& dt)
     double e[3];
     for (int j = 0; j < 3; ++j)
       e[j] = sphere[b].centre[j] - a[j];
-    const double depth = nw > 0.0 ? std::clamp(dot3(w, e) / (nw * sphere[b].radius), -1.0, 1.0)
-                                  : 0.0;
+    const double depth =
+        nw > 0.0 ? std::clamp(dot3(w, e) / (nw * sphere[b].radius), -1.0, 1.0) : 0.0;
     offer(b, false, depth);
   }
   for (std::uint32_t p = 0; p < np; ++p)
@@ -218,8 +229,9 @@ labelCells(const Delaunay3D& dt)
       const std::uint32_t p = dt.vertex(e.cell, i);
       if (on_hull[p] || pole1[p] == kNone || pole2[p] == kNone)
         continue;
-      const std::uint32_t other =
-          pole1[p] == e.cell ? pole2[p] : pole2[p] == e.cell ? pole1[p] : kNone;
+      const std::uint32_t other = pole1[p] == e.cell   ? pole2[p]
+                                  : pole2[p] == e.cell ? pole1[p]
+                                                       : kNone;
       if (other != kNone)
         offer(other, !e.inside, -pole2_cos[p]);
     }

@@ -27,8 +27,9 @@ struct CellLabels
   /** Per cell: how sure the label is, in [-1, 1] (the intersection depth
    * that carried it there). */
   std::vector<float> confidence;
-  /** Per cell: its circumradius (+infinity for flat and infinite cells). */
-  std::vector<float> radius;
+  /** Per cell: its circumradius at the labelling's unit scale (a power of
+   * two times the true one; +infinity for flat and infinite cells). */
+  std::vector<double> radius;
 };
 
 /**

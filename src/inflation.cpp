@@ -24,7 +24,7 @@ constexpr std::uint32_t kInf = Delaunay3D::kInfinite;
 struct Candidate
 {
   std::uint8_t outside;
-  float key;
+  double key;
   std::uint32_t cell;
   bool
   operator<(const Candidate& o) const // std::priority_queue pops the largest
@@ -68,7 +68,8 @@ public:
       fillLeftOutSets();
     // Vertices still outside: let cells labelled outside fill dents near
     // them too (two solid faces), in widening rings.
-    for (int round = 1; round <= options_.rescue_rings && !allReached(); ++round) {
+    for (int round = 1; round <= options_.rescue_rings && !allReached() && !out_.cancelled;
+         ++round) {
       markNearUnreached(round);
       for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
         if (near_[c] && !out_.solid[c] && !dt_.isInfinite(c))
@@ -96,13 +97,14 @@ private:
   offer(std::uint32_t c)
   {
     const bool outside = !labels_.inside[c];
-    heap_.push(Candidate{std::uint8_t(outside), outside ? labels_.radius[c] : -labels_.radius[c], c});
+    heap_.push(
+        Candidate{std::uint8_t(outside), outside ? labels_.radius[c] : -labels_.radius[c], c});
   }
 
   void
   drain()
   {
-    while (!heap_.empty()) {
+    while (!heap_.empty() && !out_.cancelled) {
       const Candidate e = heap_.top();
       heap_.pop();
       if (out_.solid[e.cell])
@@ -149,6 +151,9 @@ private:
   void
   add(std::uint32_t c)
   {
+    if ((++added_ & 4095u) == 0 && options_.progress &&
+        !options_.progress(double(out_.vertices_reached) / double(dt_.numVertices())))
+      out_.cancelled = true;
     out_.solid[c] = 1;
     (labels_.inside[c] ? out_.added_inside : out_.added_outside) += 1;
     for (int i = 0; i < 4; ++i) {
@@ -211,6 +216,7 @@ private:
   std::priority_queue<Candidate> heap_;
   std::vector<char> near_;   // per cell: may fill a dent (the rescue rings)
   std::vector<char> in_set_; // per cell: in the set on trial
+  std::size_t added_ = 0;
   Inflation out_;
 };
 

@@ -18,6 +18,7 @@
 #include <pcl_gamma/delaunay3d.h>
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace pcl_gamma
@@ -27,13 +28,14 @@ namespace detail
 
 struct Inflation
 {
-  std::vector<char> solid;           ///< per cell: in the grown solid
-  std::size_t vertices_reached = 0;  ///< vertices on its boundary
-  std::size_t added_inside = 0;      ///< cells labelled inside that were added
-  std::size_t added_outside = 0;     ///< cells labelled outside, added to reach a vertex
-  std::size_t inside_left_out = 0;   ///< cells labelled inside never added
-  std::size_t sets_filled = 0;       ///< groups of left-out inside cells added at once
-  int rescue_rounds = 0;             ///< rings widened to reach the last vertices
+  std::vector<char> solid;          ///< per cell: in the grown solid
+  std::size_t vertices_reached = 0; ///< vertices on its boundary
+  std::size_t added_inside = 0;     ///< cells labelled inside that were added
+  std::size_t added_outside = 0;    ///< cells labelled outside, added to reach a vertex
+  std::size_t inside_left_out = 0;  ///< cells labelled inside never added
+  std::size_t sets_filled = 0;      ///< groups of left-out inside cells added at once
+  int rescue_rounds = 0;
+  bool cancelled = false; ///< rings widened to reach the last vertices
 };
 
 struct InflationOptions
@@ -45,6 +47,9 @@ struct InflationOptions
   /** Rings of cells around a vertex not yet reached in which cells labelled
    * outside may fill dents, widened one ring at a time up to this. */
   int rescue_rings = 4;
+  /** Called now and then with the fraction of vertices reached; false
+   * cancels (Inflation::cancelled). */
+  std::function<bool(double)> progress;
 };
 
 Inflation

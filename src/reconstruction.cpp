@@ -5,16 +5,34 @@
 // The pipeline on plain coordinates: the stages, their timing and one status
 // for the caller (the PCL class, the program).
 
-#include <pcl_gamma/reconstruction.h>
-
+#include "hull_check.h"
 #include "inflation.h"
 
+#include <pcl_gamma/reconstruction.h>
+
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 
 namespace pcl_gamma
 {
+namespace
+{
+
+/** The mesh and the status of a finished constriction. */
+void
+finish(Reconstruction& out, ConstrictionResult r)
+{
+  ReconstructionStatus& status = out.status;
+  status.code =
+      r.complete() ? ReconstructionStatus::Code::Complete : ReconstructionStatus::Code::Locked;
+  status.message = r.message;
+  status.inside = std::move(r.inside);
+  status.triangles = r.triangles.size();
+  out.triangles = std::move(r.triangles);
+  out.interior_tetrahedra = std::move(r.interior_cells);
+  out.volume = r.volume;
+}
+
+} // namespace
 
 Reconstruction
 reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& options)
@@ -54,8 +72,45 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
     return out;
   }
 
-  // The scaled rule's local spacing counts as constriction time.
+  // The labelling, the inflation and the scaled rule's local spacing count
+  // as constriction time.
   t0 = Clock::now();
+  if (options.inflate) {
+    // DESIGN §1.2b: the labelled inside, grown as a ball. Its boundary is
+    // checked whole before it is used; anything short of a Hamilton
+    // polyhedron falls back to the carving.
+    const detail::CellLabels labels = detail::labelCells(dt);
+    detail::InflationOptions iopt;
+    if (options.progress)
+      iopt.progress = [&](double fraction) { return options.progress("constriction", fraction); };
+    detail::Inflation grown = detail::inflate(dt, labels, iopt);
+    if (grown.cancelled) {
+      status.code = ReconstructionStatus::Code::Cancelled;
+      status.message = "cancelled by the progress callback";
+      return out;
+    }
+    status.inflation_reached = grown.vertices_reached;
+    if (grown.vertices_reached == dt.numVertices()) {
+      ConstrictionOptions from_solid;
+      if (options.progress)
+        from_solid.progress = [&](const char* stage, double fraction) {
+          return options.progress(stage, fraction);
+        };
+      from_solid.initial_solid = std::make_shared<std::vector<char>>(std::move(grown.solid));
+      ConstrictionResult r = constrict(dt, from_solid);
+      if (r.status == ConstrictionResult::Status::Cancelled) {
+        status.code = ReconstructionStatus::Code::Cancelled;
+        status.message = r.message;
+        return out;
+      }
+      if (r.complete() && detail::isClosedSphere(r.triangles, nullptr)) {
+        status.seconds_constriction = std::chrono::duration<double>(Clock::now() - t0).count();
+        status.inflated = true;
+        finish(out, std::move(r));
+        return out;
+      }
+    }
+  }
   ConstrictionOptions copt;
   copt.key = removalKeyFor(options.rule, dt, options.spacing_neighbours);
   copt.continuation_threshold = options.continuation_threshold;
@@ -66,14 +121,6 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
     copt.progress = [&](const char* stage, double fraction) {
       return options.progress(stage, fraction);
     };
-  if (std::getenv("PCL_GAMMA_INFLATE")) {
-    const detail::CellLabels labels = detail::labelCells(dt);
-    detail::Inflation inf = detail::inflate(dt, labels);
-    std::fprintf(stderr, "inflate: reached %zu of %zu, inside added %zu, outside added %zu, inside left %zu sets %zu rounds %d\n",
-                 inf.vertices_reached, dt.numVertices(), inf.added_inside, inf.added_outside, inf.inside_left_out, inf.sets_filled, inf.rescue_rounds);
-    if (inf.vertices_reached == dt.numVertices() || std::getenv("PCL_GAMMA_FORCE"))
-      copt.initial_solid = std::make_shared<std::vector<char>>(std::move(inf.solid));
-  }
   ConstrictionResult r = constrict(dt, copt);
   status.seconds_constriction = std::chrono::duration<double>(Clock::now() - t0).count();
   if (r.status == ConstrictionResult::Status::Locked &&
@@ -97,14 +144,7 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
     status.message = r.message;
     return out;
   }
-  status.code =
-      r.complete() ? ReconstructionStatus::Code::Complete : ReconstructionStatus::Code::Locked;
-  status.message = r.message;
-  status.inside = std::move(r.inside);
-  status.triangles = r.triangles.size();
-  out.triangles = std::move(r.triangles);
-  out.interior_tetrahedra = std::move(r.interior_cells);
-  out.volume = r.volume;
+  finish(out, std::move(r));
   return out;
 }
 

@@ -38,12 +38,14 @@ using pcl_gamma::ReconstructionOptions;
 using pcl_gamma::ReconstructionStatus;
 using pcl_gamma_test::isHamiltonPolyhedron;
 
-/** The corpus locks under the paper's rule (DESIGN §1.2); the default rule
- * (cap) locks on almost none of it, so these tests name the paper's. */
+/** The corpus locks under the paper's method (DESIGN §1.2: carving from the
+ * hull by the gamma-indicator); the default (the inflation, then the cap
+ * rule) locks on almost none of it, so these tests name the paper's. */
 ReconstructionOptions
 paperRule()
 {
   ReconstructionOptions o;
+  o.inflate = false;
   o.rule = pcl_gamma::SelectionRule::Gamma;
   return o;
 }

@@ -567,7 +567,8 @@ TEST(GammaConstriction, AutoAugmentation)
   GC gc;
   EXPECT_TRUE(gc.getAutoAugment());
   EXPECT_EQ(gc.getAugmentationStep(), 0.1);
-  // The input locks under the paper's rule; the default (cap) does not lock.
+  // The input locks under the paper's method; the default does not lock.
+  gc.setInflation(false);
   gc.setSelectionRule(pcl_gamma::SelectionRule::Gamma);
   gc.setInputCloud(cloud);
   pcl::PolygonMesh mesh;

@@ -169,14 +169,15 @@ TEST(Program, AugmentationOnAndOff)
 {
   const std::string in = kData + "/locking/volume_cube_500.xyz";
   const std::string stats = tmp("aug.json");
-  // It locks under the paper's rule (the default, cap, does not lock on it).
-  ASSERT_EQ(run("--rule gamma --stats " + stats + " " + in + " " + tmp("aug.ply")), 0);
+  // It locks under the paper's method (the default does not lock on it).
+  ASSERT_EQ(run("--no-inflate --rule gamma --stats " + stats + " " + in + " " + tmp("aug.ply")), 0);
   const std::string on = readAll(stats);
   EXPECT_NE(on.find("\"complete\":true"), std::string::npos) << on;
   EXPECT_NE(on.find("\"c_used\":-0.1"), std::string::npos) << on;
   EXPECT_EQ(on.find("\"cells_removed_gamma\":0"), std::string::npos) << on;
   std::string err;
-  EXPECT_EQ(run("--rule gamma --no-auto-augment --stats " + stats + " " + in + " " + tmp("aug.ply"),
+  EXPECT_EQ(run("--no-inflate --rule gamma --no-auto-augment --stats " + stats + " " + in + " " +
+                    tmp("aug.ply"),
                 &err),
             2);
   EXPECT_NE(err.find("left inside"), std::string::npos) << err;

@@ -310,6 +310,7 @@ TEST(SelectionRule, CapFollowsTheBumpsCloserThanGamma)
   double error[2];
   for (int i = 0; i < 2; ++i) {
     pcl_gamma::ReconstructionOptions o;
+    o.inflate = false; // the carving rules alone
     o.rule = i == 0 ? SelectionRule::Gamma : SelectionRule::Cap;
     const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(xyz.data(), xyz.size() / 3, o);
     ASSERT_TRUE(r.status.complete());
@@ -331,6 +332,7 @@ TEST(SelectionRule, CapLocksAndTheAugmentationCarriesItOn)
       << error;
   pcl_gamma::ReconstructionOptions o;
   ASSERT_EQ(o.rule, SelectionRule::Cap);
+  o.inflate = false; // the carving alone
   o.auto_augment = false;
   const pcl_gamma::Reconstruction locked = pcl_gamma::reconstruct(xyz.data(), xyz.size() / 3, o);
   EXPECT_EQ(locked.status.code, pcl_gamma::ReconstructionStatus::Code::Locked);

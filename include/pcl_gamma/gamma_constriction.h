@@ -26,9 +26,13 @@ namespace pcl
  * 1995).
  *
  * Builds a closed, genus-0, outward-oriented triangle mesh that passes
- * through every (distinct, finite) input point: the exact 3D Delaunay
- * tetrahedrization of the points is carved from the convex hull inwards, one
- * hull tetrahedron at a time in the order of a selection rule (by default
+ * through every (distinct, finite) input point. By default the tetrahedra of
+ * the exact 3D Delaunay tetrahedrization of the points are labelled inside or
+ * outside from their circumspheres, and the inside is grown as a ball of
+ * tetrahedra from the deepest one until every point is on its surface
+ * (setInflation()). Where that does not reach every point, or with the
+ * inflation off, the tetrahedrization is carved from the convex hull inwards,
+ * one hull tetrahedron at a time in the order of a selection rule (by default
  * the largest circumsphere cap first; the paper's gamma-indicator with
  * setSelectionRule()), until every point is on the surface, then refined.
  * No normals and no density parameter are needed.
@@ -184,6 +188,23 @@ public:
     return rule_;
   }
 
+  /** \brief Label the tetrahedra and grow the inside (default on; DESIGN
+   * §1.2b). On the shared models it is 3-50x closer to the true surface than
+   * the carving (README, "Selection rules"); getStatus().inflated says
+   * whether the mesh came from it. Off: the paper's carving from the hull. */
+  void
+  setInflation(bool on)
+  {
+    inflate_ = on;
+  }
+
+  /** \brief Get whether the inflation runs first. */
+  bool
+  getInflation() const
+  {
+    return inflate_;
+  }
+
   /** \brief After every point is on the surface, refine it (default on):
    * remove, each as one set, the groups of tetrahedra next to the surface
    * whose circumsphere is more than twice the local point spacing, where the
@@ -272,6 +293,7 @@ private:
   pcl_gamma::SelectionRule rule_ = pcl_gamma::SelectionRule::Cap;
   std::size_t spacing_neighbours_ = 10;
   bool refine_ = true;
+  bool inflate_ = true;
   ProgressCallback progress_;
   Status status_;
   std::vector<Tetrahedron> interior_;

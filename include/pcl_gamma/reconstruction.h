@@ -30,14 +30,23 @@ struct ReconstructionOptions
    * augmentation_step at a time, down to -1 (DESIGN §1.4). */
   bool auto_augment = true;
   double augmentation_step = 0.1;
+  /** \brief First label the Delaunay cells inside/outside and grow the
+   * inside as a ball of cells from the deepest one (DESIGN §1.2b, "label,
+   * carve as a set, repair", done from the inside). When that reaches every
+   * point, its boundary is the mesh; otherwise the carving below runs as if
+   * this were off. On by default: it is the closest to the true surface on
+   * every set measured (bench/RESULTS_FIDELITY.md). */
+  bool inflate = true;
   /** \brief The selection rule of the constriction and the augmentation
-   * (DESIGN §1.2, §1.2b). */
+   * (DESIGN §1.2, §1.2b); used when inflate is off or does not reach every
+   * point. */
   SelectionRule rule = SelectionRule::Cap;
   /** \brief The neighbours whose mean distance is a point's local spacing,
    * for SelectionRule::ScaledCap. */
   std::size_t spacing_neighbours = 10;
   /** \brief See ConstrictionOptions::refine (on: the labelled sets and the
-   * area-lowering flips, with the local spacing of spacing_neighbours). */
+   * area-lowering flips, with the local spacing of spacing_neighbours), after
+   * the carving (not after the inflation, where it measured worse). */
   bool refine = true;
   /** \brief See ConstrictionOptions::continuation_threshold (off by default). */
   double continuation_threshold = -std::numeric_limits<double>::infinity();
@@ -65,6 +74,10 @@ struct ReconstructionStatus
   std::vector<std::uint32_t> inside;   ///< indices (into the given points) left inside
   double c_used = 0.0;                 ///< the smallest c the result needed (0: the Delaunay graph)
   std::size_t cells_removed_gamma = 0; ///< cells removed on γ(c), c < 0
+  /** \brief The mesh is the inflated solid's boundary (false: the carving's,
+   * because inflate was off or the inflation did not reach every point). */
+  bool inflated = false;
+  std::size_t inflation_reached = 0; ///< points the inflation reached (when it ran)
   double seconds_delaunay = 0.0;
   double seconds_constriction = 0.0;
   double seconds_augmentation = 0.0; ///< 0 when nothing locked

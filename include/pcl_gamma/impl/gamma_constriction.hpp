@@ -65,6 +65,7 @@ pcl::GammaConstriction<PointInT>::performReconstruction(std::vector<pcl::Vertice
   options.continuation_threshold = continuation_threshold_;
   options.rule = rule_;
   options.refine = refine_;
+  options.inflate = inflate_;
   options.spacing_neighbours = spacing_neighbours_;
   options.progress = progress_;
   const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(xyz.data(), map.size(), options);
