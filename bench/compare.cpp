@@ -3,11 +3,13 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 // pcl_gamma_bench compare POINTS.xyz TRUTH.off|.obj [--samples K]
-//                         [--rules gamma,cap,scaled_cap] [--refine] [--out-dir DIR]
+//                         [--rules inflate,gamma,cap,scaled_cap] [--refine] [--out-dir DIR]
 //                         [--no-afsr]
 //
 // The fidelity bench (issue 10): on the same points, in one process, runs
-// pcl_gamma::reconstruct() with each selection rule and (where the bench was
+// pcl_gamma::reconstruct() with the inflation (the library's default; cap
+// where it does not reach every point) and with each selection rule alone
+// (inflation off), and (where the bench was
 // built with CGAL) CGAL's Advancing Front Surface Reconstruction with its
 // default parameters, and prints one JSON line per method: what the mesh is
 // (Hamilton polyhedron by the test suite's validator, border and non-manifold
@@ -53,7 +55,7 @@ fail(const std::string& message)
 
 const char* const kCompareUsage =
     "usage: pcl_gamma_bench compare POINTS.xyz TRUTH.off|TRUTH.obj [--samples K] "
-    "[--rules gamma,cap,scaled_cap] [--refine] [--out-dir DIR] [--no-afsr]";
+    "[--rules inflate,gamma,cap,scaled_cap] [--refine] [--out-dir DIR] [--no-afsr]";
 
 /** \brief For each point the index of the first point with exactly the same
  * coordinates (itself for a distinct point). */
@@ -416,20 +418,30 @@ statusName(pcl_gamma::ReconstructionStatus::Code code)
   return "unknown";
 }
 
-bool
-parseRules(const std::string& list, std::vector<pcl_gamma::SelectionRule>& rules)
+/** One of our methods: the inflation (then cap where it falls short), or a
+ * selection rule's carving alone. */
+struct Method
 {
-  rules.clear();
+  std::string name;
+  bool inflate;
+  pcl_gamma::SelectionRule rule;
+};
+
+bool
+parseMethods(const std::string& list, std::vector<Method>& methods)
+{
+  methods.clear();
   std::size_t start = 0;
   while (start <= list.size()) {
     const std::size_t comma = std::min(list.find(',', start), list.size());
-    pcl_gamma::SelectionRule rule;
-    if (!pcl_gamma::parseSelectionRule(list.substr(start, comma - start), rule))
+    const std::string name = list.substr(start, comma - start);
+    pcl_gamma::SelectionRule rule = pcl_gamma::SelectionRule::Cap;
+    if (name != "inflate" && !pcl_gamma::parseSelectionRule(name, rule))
       return false;
-    rules.push_back(rule);
+    methods.push_back(Method{name, name == "inflate", rule});
     start = comma + 1;
   }
-  return !rules.empty();
+  return !methods.empty();
 }
 
 } // namespace
@@ -438,9 +450,8 @@ int
 runCompare(int argc, char** argv)
 {
   Input in;
-  std::vector<pcl_gamma::SelectionRule> rules = {pcl_gamma::SelectionRule::Gamma,
-                                                 pcl_gamma::SelectionRule::Cap,
-                                                 pcl_gamma::SelectionRule::ScaledCap};
+  std::vector<Method> methods;
+  parseMethods("inflate,gamma,cap,scaled_cap", methods);
   bool afsr = true;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -460,9 +471,10 @@ runCompare(int argc, char** argv)
         in.samples = std::size_t(k);
       }
       else if (arg == "--rules") {
-        if (!parseRules(value, rules))
-          return fail("--rules: expected a comma-separated list of gamma, cap, scaled_cap, got '" +
-                      value + "'");
+        if (!parseMethods(value, methods))
+          return fail(
+              "--rules: expected a comma-separated list of inflate, gamma, cap, scaled_cap, got '" +
+              value + "'");
       }
       else
         in.out_dir = value;
@@ -524,15 +536,16 @@ runCompare(int argc, char** argv)
     return fail(error);
   const DistanceReference reference(std::move(truth), in.samples);
 
-  for (const pcl_gamma::SelectionRule rule : rules) {
+  for (const Method& method : methods) {
     pcl_gamma::ReconstructionOptions options;
-    options.rule = rule;
+    options.inflate = method.inflate;
+    options.rule = method.rule;
     options.refine = in.refine;
     const auto t0 = std::chrono::steady_clock::now();
     const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(in.xyz.data(), n, options);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const std::string name = pcl_gamma::selectionRuleName(rule);
+    const std::string& name = method.name;
     if (r.status.code == pcl_gamma::ReconstructionStatus::Code::BadInput ||
         r.status.code == pcl_gamma::ReconstructionStatus::Code::Cancelled)
       std::fprintf(stderr,
@@ -541,9 +554,10 @@ runCompare(int argc, char** argv)
                    name.c_str(),
                    r.status.message.c_str());
     const std::string extra =
-        ",\"rule\":\"" + name + "\",\"refine\":" + (in.refine ? "true" : "false") +
-        ",\"status\":\"" + statusName(r.status.code) +
-        "\",\"message\":" + jsonString(r.status.message) +
+        std::string(",\"rule\":\"") + pcl_gamma::selectionRuleName(method.rule) +
+        "\",\"inflated\":" + (r.status.inflated ? "true" : "false") +
+        ",\"refine\":" + (in.refine ? "true" : "false") + ",\"status\":\"" +
+        statusName(r.status.code) + "\",\"message\":" + jsonString(r.status.message) +
         ",\"inside\":" + std::to_string(r.status.inside.size()) +
         ",\"c_used\":" + jsonNumber(r.status.c_used) +
         ",\"cells_removed_gamma\":" + std::to_string(r.status.cells_removed_gamma) +

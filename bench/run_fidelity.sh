@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The fidelity bench (issue 10): every selection rule of reconstruct() and
-# CGAL's advancing front on the same points, against the exact truth.
+# The fidelity bench (issue 10): reconstruct()'s inflation (the default), every
+# selection rule's carving alone, and CGAL's advancing front on the same
+# points, against the exact truth.
 #
 #   bench/run_fidelity.sh BUILD/bench/pcl_gamma_bench OUTDIR
 #
@@ -74,7 +75,7 @@ for s in "${sets[@]}"; do
   if [ "$refine" != 0 ]; then
     # shellcheck disable=SC2086
     "$bench" compare "$points" "$truth" --samples "$samples" --out-dir "$outdir" --refine \
-      --no-afsr $compare_args >>"$jsonl" || echo "run_fidelity: compare --refine failed on $points" >&2
+      --rules gamma,cap,scaled_cap --no-afsr $compare_args >>"$jsonl" || echo "run_fidelity: compare --refine failed on $points" >&2
   fi
 done
 t_compare=$(date +%s)
@@ -139,7 +140,7 @@ meta = dict(started=e['FID_STARTED'], commit=e['FID_COMMIT'], cpu=e['FID_CPU'],
             cores=e['FID_CORES'], compare=int(e['FID_COMPARE']), render=int(e['FID_RENDER']),
             total=int(e['FID_TOTAL']), samples=e['FID_SAMPLES'], args=e['FID_ARGS'].strip(),
             pngs=e['FID_PNGS'])
-order = ['gamma', 'cap', 'scaled_cap', 'gamma+refine', 'cap+refine', 'scaled_cap+refine', 'afsr']
+order = ['inflate', 'gamma', 'cap', 'scaled_cap', 'gamma+refine', 'cap+refine', 'scaled_cap+refine', 'afsr']
 sets = []
 for r in rows:
     if r['set'] not in sets:
@@ -165,7 +166,7 @@ def ratio(a, b):
     return '%.0f' % x if x >= 100 else '%.3g' % x
 
 L = []
-L.append('# Fidelity bench: selection rules against CGAL\'s advancing front')
+L.append('# Fidelity bench: the inflation and the selection rules against CGAL\'s advancing front')
 L.append('')
 L.append('Produced by `bench/run_fidelity.sh build-bench/bench/pcl_gamma_bench OUTDIR` '
          '(which runs `pcl_gamma_bench compare POINTS TRUTH --samples %s --out-dir OUTDIR%s` '
@@ -178,8 +179,12 @@ L.append('Produced by `bench/run_fidelity.sh build-bench/bench/pcl_gamma_bench O
             next((r['cgal'] for r in rows if 'cgal' in r), 'not built in'),
             meta['compare'], meta['render'], meta['total']))
 L.append('')
-L.append('Methods: `gamma`, `cap`, `scaled_cap` are `pcl_gamma::reconstruct()` with that '
-         '`SelectionRule` (cap is the default) and otherwise default options (c = 0, the '
+L.append('Methods: `inflate` is `pcl_gamma::reconstruct()` with its default options: the '
+         'Delaunay cells labelled inside/outside and the inside grown as a ball until every '
+         'point is on it, or, where that falls short ("(carved)" after "complete / '
+         'Hamilton"), the cap carving; `gamma`, `cap`, `scaled_cap` are the carving from the '
+         'hull alone (`inflate = false`) with that `SelectionRule` and otherwise default '
+         'options (c = 0, the '
          'gamma(c) augmentation where the carving locks; "(c = -x)" after "complete / '
          'Hamilton" is the c it needed); `afsr` is '
          '`CGAL::advancing_front_surface_reconstruction` with its default parameters; CGAL '
@@ -200,11 +205,12 @@ L.append('')
 L.append('## Ratio ours / AFSR of the mean distances')
 L.append('')
 L.append('Each cell: mean mesh→truth ratio / mean truth→mesh ratio; below 1 is closer to the '
-         'truth than AFSR. Cap is the library\'s default rule; `+refine`: with '
-         '`ReconstructionOptions::refine` (`compare --refine`), which is now also the '
-         'library\'s default (the columns without it have it off).')
+         'truth than AFSR. `inflate` is the library\'s default; the rules are the carving '
+         'alone (the default\'s fallback is cap+refine); `+refine`: with '
+         '`ReconstructionOptions::refine` (`compare --refine`), the default after a carving '
+         '(the columns without it have it off).')
 L.append('')
-summary = ['cap', 'cap+refine', 'gamma', 'gamma+refine', 'scaled_cap', 'scaled_cap+refine']
+summary = ['inflate', 'cap', 'cap+refine', 'gamma', 'gamma+refine', 'scaled_cap', 'scaled_cap+refine']
 summary = [m for m in summary if any((s, m) in by for s in sets)]
 L.append('| set | ' + ' | '.join(summary) + ' |')
 L.append('|---|' + '---:|' * len(summary))
@@ -237,6 +243,8 @@ for s in sets:
         ch = '%s / %s' % (yn(r['complete']), yn(r['hamilton']))
         if m != 'afsr' and r.get('status') == 'locked':
             ch += ' (locked, %d inside)' % r['inside']
+        if m == 'inflate' and not r.get('inflated', True):
+            ch += ' (carved)'
         if m != 'afsr' and r.get('c_used', 0) < 0:
             ch += ' (c = %g)' % r['c_used']
         if r['nonmanifold_edges']:

@@ -163,6 +163,19 @@ TEST(Program, SelectionRules)
   }
 }
 
+// The inflation is the default (the stats say so); --no-inflate carves from
+// the hull instead.
+TEST(Program, InflationOnAndOff)
+{
+  const std::string stats = tmp("inflate.json");
+  ASSERT_EQ(run("--stats " + stats + " " + kData + "/lamppost.pcd " + tmp("i.ply")), 0);
+  EXPECT_NE(readAll(stats).find("\"inflated\":true"), std::string::npos) << readAll(stats);
+  ASSERT_EQ(run("--no-inflate --stats " + stats + " " + kData + "/lamppost.pcd " + tmp("i.ply")),
+            0);
+  EXPECT_NE(readAll(stats).find("\"inflated\":false"), std::string::npos) << readAll(stats);
+  EXPECT_NE(readAll(stats).find("\"complete\":true"), std::string::npos) << readAll(stats);
+}
+
 // A cloud on which the Delaunay carving locks: exit 0 with the augmentation
 // (the stats say which c), exit 2 and the lock on stderr without it.
 TEST(Program, AugmentationOnAndOff)
