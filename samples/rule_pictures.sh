@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The README's pictures of the selection rules: the same 4,000 points of a
-# dumbbell (two spheres and a neck; bench/make_shapes.py, seed 1) meshed with
-# the paper's rule and with the default, rendered by samples/render_ply.py.
+# The README's pictures of the methods: the same 4,000 points of a
+# candlestick (a wide base, a thin stem and a cup; bench/make_shapes.py,
+# seed 1) meshed by the paper's carving (gamma rule), by the cap carving and
+# by the default (the inflation), rendered by samples/render_ply.py.
 # Usage: samples/rule_pictures.sh BUILD_DIR [OUT_DIR (default docs)]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -9,10 +10,15 @@ build="$1"
 out="${2:-$root/docs}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-python3 "$root/bench/make_shapes.py" dumbbell 4000 1 "$work" >/dev/null
+python3 "$root/bench/make_shapes.py" candlestick 4000 1 "$work" >/dev/null
 mkdir -p "$out"
-for rule in gamma cap; do
-  "$build/samples/pcl_gamma_reconstruct" --quiet --rule "$rule" "$work/dumbbell_4000.xyz" \
-    "$work/$rule.ply"
-  python3 "$root/samples/render_ply.py" "$work/$rule.ply" "$out/rules_$rule.png" 0.9
+for method in gamma cap inflate; do
+  case $method in
+  gamma) args=(--no-inflate --rule gamma) ;;
+  cap) args=(--no-inflate --rule cap) ;;
+  inflate) args=() ;;
+  esac
+  "$build/samples/pcl_gamma_reconstruct" --quiet "${args[@]}" "$work/candlestick_4000.xyz" \
+    "$work/$method.ply"
+  python3 "$root/samples/render_ply.py" "$work/$method.ply" "$out/method_$method.png" 0.5
 done

@@ -37,6 +37,14 @@ struct Candidate
   }
 };
 
+/** Tries of a left-out set, each without the cells of the vertex whose link
+ * failed in the one before. */
+constexpr int kSetAttempts = 64;
+/** Rings of cells by which a set that would close a handle is widened. */
+constexpr int kTunnelRings = 2;
+/** Rounds of set filling and growth. */
+constexpr int kSetRounds = 4;
+
 class Inflator
 {
 public:
@@ -64,8 +72,15 @@ public:
       return out_;
     add(seed);
     drain();
-    if (options_.fill_sets)
+    // Each filled set can make more cells addable one at a time, and those
+    // new sets.
+    for (int round = 0; round < kSetRounds && options_.fill_sets; ++round) {
+      const std::size_t before = out_.sets_filled;
       fillLeftOutSets();
+      drain();
+      if (out_.sets_filled == before)
+        break;
+    }
     // Vertices still outside: let cells labelled outside fill dents near
     // them too (two solid faces), in widening rings.
     for (int round = 1; round <= options_.rescue_rings && !allReached() && !out_.cancelled;
@@ -196,6 +211,8 @@ private:
 
   void
   fillLeftOutSets();
+  bool
+  trySet(std::vector<std::uint32_t>& set);
   bool
   linkIsOneCycle(std::uint32_t v, std::uint32_t start) const;
   bool
@@ -358,6 +375,39 @@ Inflator::eulerUnchanged(const std::vector<std::uint32_t>& set) const
   return delta == 0;
 }
 
+/** Can \a set be added at once (every vertex's link one cycle, the Euler
+ * characteristic unchanged)? Tentatively solid while it is checked; in_set_
+ * tells what was solid before. Where a vertex's link fails, its cells leave
+ * the set and the rest is tried again. */
+bool
+Inflator::trySet(std::vector<std::uint32_t>& set)
+{
+  bool ok = false;
+  for (int attempt = 0; attempt < kSetAttempts && !set.empty() && !ok; ++attempt) {
+    for (const std::uint32_t c : set) {
+      out_.solid[c] = 1;
+      in_set_[c] = 1;
+    }
+    std::uint32_t failed = kInf;
+    for (std::size_t k = 0; k < set.size() && failed == kInf; ++k)
+      for (int i = 0; i < 4 && failed == kInf; ++i)
+        if (!linkIsOneCycle(dt_.vertex(set[k], i), set[k]))
+          failed = dt_.vertex(set[k], i);
+    ok = failed == kInf && eulerUnchanged(set);
+    for (const std::uint32_t c : set) {
+      out_.solid[c] = 0;
+      in_set_[c] = 0;
+    }
+    if (failed == kInf)
+      break; // the Euler characteristic changed: a smaller set would not mend that
+    set.erase(std::remove_if(set.begin(),
+                             set.end(),
+                             [&](std::uint32_t c) { return dt_.indexOf(c, failed) >= 0; }),
+              set.end());
+  }
+  return ok;
+}
+
 /** DESIGN §1.2b, "carve as a set" from the inside: each connected group of
  * cells labelled inside that the growth left out (one cell would pinch the
  * surface, the group together need not) is added at once when the boundary
@@ -390,19 +440,26 @@ Inflator::fillLeftOutSets()
     }
     if (set.size() > options_.max_set_cells)
       continue;
-    // Tentatively solid; in_set_ tells what was solid before.
-    for (const std::uint32_t c : set) {
-      out_.solid[c] = 1;
-      in_set_[c] = 1;
-    }
-    bool ok = true;
-    for (const std::uint32_t c : set)
-      for (int i = 0; i < 4 && ok; ++i)
-        ok = linkIsOneCycle(dt_.vertex(c, i), c);
-    ok = ok && eulerUnchanged(set);
-    for (const std::uint32_t c : set) {
-      out_.solid[c] = 0;
-      in_set_[c] = 0;
+    // A set that would close a handle may be held open by a thin tunnel of
+    // cells labelled outside: widen it by the cells next to it and try again.
+    std::vector<std::uint32_t> widened = set;
+    bool ok = trySet(set);
+    for (int ring = 0; ring < kTunnelRings && !ok; ++ring) {
+      const std::size_t n = widened.size();
+      for (const std::uint32_t c : widened)
+        in_set_[c] = 1;
+      for (std::size_t k = 0; k < n; ++k)
+        for (int i = 0; i < 4; ++i) {
+          const std::uint32_t m = dt_.neighbor(widened[k], i);
+          if (!out_.solid[m] && !dt_.isInfinite(m) && !in_set_[m]) {
+            in_set_[m] = 1;
+            widened.push_back(m);
+          }
+        }
+      for (const std::uint32_t c : widened)
+        in_set_[c] = 0;
+      set = widened;
+      ok = trySet(set);
     }
     if (!ok)
       continue;

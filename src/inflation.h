@@ -43,7 +43,7 @@ struct InflationOptions
   /** Add the groups of cells labelled inside that the growth left out, each
    * as one set, where that keeps a Hamilton polyhedron. */
   bool fill_sets = true;
-  std::size_t max_set_cells = 64;
+  std::size_t max_set_cells = 2048;
   /** Rings of cells around a vertex not yet reached in which cells labelled
    * outside may fill dents, widened one ring at a time up to this. */
   int rescue_rings = 4;
