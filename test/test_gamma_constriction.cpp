@@ -404,6 +404,31 @@ TEST(GammaConstriction, NonFinitePointsSkipped)
   checkComplete(gc, xyz, vertices, mesh.polygons, "sphere with NaN");
 }
 
+// The inflation is on by default and the status says whether the mesh is
+// its; off, the carving makes a (different) complete mesh.
+TEST(GammaConstriction, InflationOnAndOff)
+{
+  const Cloud::Ptr cloud = loadPcd("lamppost.pcd");
+  const std::vector<double> xyz = coordinates(*cloud);
+  const std::vector<std::uint32_t> all = firstOfGroup(xyz, allIndices(cloud->size()));
+  GC gc;
+  EXPECT_TRUE(gc.getInflation());
+  gc.setInputCloud(cloud);
+  pcl::PolygonMesh inflated, carved;
+  gc.reconstruct(inflated);
+  EXPECT_TRUE(gc.getStatus().inflated);
+  checkComplete(gc, xyz, all, inflated.polygons, "inflated");
+  gc.setInflation(false);
+  EXPECT_FALSE(gc.getInflation());
+  gc.reconstruct(carved);
+  EXPECT_FALSE(gc.getStatus().inflated);
+  checkComplete(gc, xyz, all, carved.polygons, "carved");
+  std::size_t differ = 0;
+  for (std::size_t t = 0; t < std::min(inflated.polygons.size(), carved.polygons.size()); ++t)
+    differ += inflated.polygons[t].vertices != carved.polygons[t].vertices;
+  EXPECT_GT(differ, 0u);
+}
+
 // --- bad input (DESIGN §4) ---------------------------------------------------
 
 /** Reconstructs and expects no mesh, \a code and a message. */

@@ -78,6 +78,7 @@ public:
     std::size_t duplicates_merged = 0;
     std::vector<index_t> inside;         ///< input cloud indices left inside
     double c_used = 0.0;                 ///< the smallest c the mesh needed (0: Delaunay only)
+    bool inflated = false;               ///< the mesh is the inflation's (false: the carving's)
     std::size_t cells_removed_gamma = 0; ///< tetrahedra removed on the gamma(c) graph
     double seconds_delaunay = 0.0;
     double seconds_constriction = 0.0;
@@ -189,8 +190,9 @@ public:
   }
 
   /** \brief Label the tetrahedra and grow the inside (default on; DESIGN
-   * §1.2b). On the shared models it is 3-50x closer to the true surface than
-   * the carving (README, "Selection rules"); getStatus().inflated says
+   * §1.2b). On the shared models it is 1.1x (bunny) to 5,000x (fandisk)
+   * closer to the true surface than the cap carving (README, "How the surface
+   * is made"); getStatus().inflated says
    * whether the mesh came from it. Off: the paper's carving from the hull. */
   void
   setInflation(bool on)

@@ -75,6 +75,7 @@ pcl::GammaConstriction<PointInT>::performReconstruction(std::vector<pcl::Vertice
   status_.unique_points = r.status.unique_points;
   status_.duplicates_merged = r.status.duplicates_merged;
   status_.c_used = r.status.c_used;
+  status_.inflated = r.status.inflated;
   status_.seconds_delaunay = r.status.seconds_delaunay;
   status_.seconds_constriction = r.status.seconds_constriction;
   status_.seconds_augmentation = r.status.seconds_augmentation;
