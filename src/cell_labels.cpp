@@ -54,13 +54,52 @@ struct Pending
   float confidence;
   std::uint32_t cell;
   std::uint8_t inside;
+};
+
+/** The flood's queue: the most confident first, by buckets of 1/kBuckets
+ * of the range [-1, 1], last in first out within a bucket. The order within
+ * a bucket does not matter for the labels' quality, and last in first out
+ * keeps the flood local, which on millions of cells is what keeps it out of
+ * main memory (a binary heap's order jumps across the whole model). */
+class BucketQueue
+{
+public:
+  static constexpr int kBuckets = 4096;
+  BucketQueue() : buckets_(kBuckets) {}
   bool
-  operator<(const Pending& o) const
+  empty() const
   {
-    if (confidence != o.confidence)
-      return confidence < o.confidence;
-    return cell > o.cell; // deterministic: the smaller id first
+    return size_ == 0;
   }
+  void
+  push(const Pending& p)
+  {
+    const int b = bucketOf(p.confidence);
+    buckets_[b].push_back(p);
+    top_ = std::max(top_, b);
+    ++size_;
+  }
+  Pending
+  pop()
+  {
+    while (buckets_[top_].empty())
+      --top_;
+    const Pending p = buckets_[top_].back();
+    buckets_[top_].pop_back();
+    --size_;
+    return p;
+  }
+
+private:
+  static int
+  bucketOf(float confidence)
+  {
+    const int b = int((double(confidence) + 1.0) * 0.5 * kBuckets);
+    return std::clamp(b, 0, kBuckets - 1);
+  }
+  std::vector<std::vector<Pending>> buckets_;
+  int top_ = 0;
+  std::size_t size_ = 0;
 };
 
 } // namespace
@@ -172,12 +211,16 @@ labelCells(const Delaunay3D& dt)
   for (std::uint32_t c = 0; c < nc; ++c)
     out.radius[c] = sphere[c].radius;
   std::vector<char> done(nc, 0);
-  std::priority_queue<Pending> queue;
+  BucketQueue queue;
   // Per vertex, the cells it is a pole of: found through the vertices of a
   // labelled cell.
+  // An offer no better than one the cell already has for that label is
+  // dropped: it could only ever pop as stale.
+  std::vector<float> best[2] = {std::vector<float>(nc, -3.0f), std::vector<float>(nc, -3.0f)};
   auto offer = [&](std::uint32_t c, bool inside, double confidence) {
-    if (c == kNone || done[c] || dt.isInfinite(c))
+    if (c == kNone || done[c] || !(float(confidence) > best[inside][c])) // done: infinite too
       return;
+    best[inside][c] = float(confidence);
     queue.push(Pending{float(confidence), c, std::uint8_t(inside)});
   };
   for (std::uint32_t c = 0; c < nc; ++c) {
@@ -212,8 +255,7 @@ labelCells(const Delaunay3D& dt)
       offer(pole2[p], true, -pole2_cos[p]);
 
   while (!queue.empty()) {
-    const Pending e = queue.top();
-    queue.pop();
+    const Pending e = queue.pop();
     if (done[e.cell])
       continue;
     done[e.cell] = 1;

@@ -55,6 +55,7 @@ public:
   , in_solid_(dt.numPoints(), 0)
   , near_(dt.numCells(), 0)
   , in_set_(dt.numCells(), 0)
+  , queued_(dt.numCells(), 0)
   {
     out_.solid.assign(dt.numCells(), 0);
   }
@@ -111,6 +112,9 @@ private:
   void
   offer(std::uint32_t c)
   {
+    if (queued_[c])
+      return; // its key never changes: one entry is enough
+    queued_[c] = 1;
     const bool outside = !labels_.inside[c];
     heap_.push(
         Candidate{std::uint8_t(outside), outside ? labels_.radius[c] : -labels_.radius[c], c});
@@ -122,6 +126,7 @@ private:
     while (!heap_.empty() && !out_.cancelled) {
       const Candidate e = heap_.top();
       heap_.pop();
+      queued_[e.cell] = 0;
       if (out_.solid[e.cell])
         continue;
       const int mask = solidFaces(e.cell);
@@ -233,6 +238,7 @@ private:
   std::priority_queue<Candidate> heap_;
   std::vector<char> near_;   // per cell: may fill a dent (the rescue rings)
   std::vector<char> in_set_; // per cell: in the set on trial
+  std::vector<char> queued_; // per cell: in the heap
   std::size_t added_ = 0;
   Inflation out_;
 };

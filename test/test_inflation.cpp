@@ -275,14 +275,16 @@ TEST(Inflation, RepairsReachThePointsTheGrowthMissed)
   EXPECT_TRUE(pcl_gamma_test::isHamiltonPolyhedron(xyz, vertices, r.triangles, &why)) << why;
 }
 
-// Where the inflation cannot reach every point (a rotated 9^3 lattice: 728 of
-// 729), the carving makes the mesh, exactly as with the inflation off.
+// Where the inflation cannot reach every point (a rotated 8^3 lattice: 511 of
+// 512; test/data/README.md), the carving makes the mesh, exactly as with the
+// inflation off. Should a better inflation reach every point here, this test
+// needs another such input: it is the only one that sees the fall-back.
 TEST(Inflation, FallsBackToTheCarving)
 {
   std::vector<double> xyz;
   std::string error;
   ASSERT_TRUE(pcl_gamma::readXyz(
-      std::string(PCL_GAMMA_TEST_DATA_DIR) + "/locking/lattice_grid9_rotated.xyz", xyz, &error))
+      std::string(PCL_GAMMA_TEST_DATA_DIR) + "/inflation/grid8_rotated.xyz", xyz, &error))
       << error;
   pcl_gamma::ReconstructionOptions on, off;
   off.inflate = false;
