@@ -14,6 +14,11 @@ SHAPE:
                the height), cup (the paper's fig. 5 kind)
   dumbbell     two spheres joined by a narrow neck
   bumpy        r = 1 + 0.2 sin(5 theta) sin(5 phi)
+  plate        a thin plate: the superellipsoid |x|^8 + |y|^8 + |z/0.05|^8 = 1
+  spiky        a star: r = 0.6 + 0.9 (sum over the six axis directions of
+               exp(-(angle to it / 0.15)^2)), six thin arms
+(plate and spiky were added after the methods were tuned on the others: they
+are held out, measured once.)
 """
 import bisect
 import math
@@ -118,6 +123,60 @@ def bumpy():
     return verts, tris
 
 
+def grid_surface(point, nu=300, nv=600):
+    """A closed surface from point(theta, phi), theta in (0, pi) by rings and
+    the two poles."""
+    verts, tris = [], []
+    rings = []
+    for i in range(1, nu):
+        th = math.pi * i / nu
+        ring = []
+        for j in range(nv):
+            ring.append(len(verts))
+            verts.append(point(th, 2 * math.pi * j / nv))
+        rings.append(ring)
+    top = len(verts)
+    verts.append(point(0.0, 0.0))
+    bottom = len(verts)
+    verts.append(point(math.pi, 0.0))
+    for j in range(nv):
+        k = (j + 1) % nv
+        tris.append((top, rings[0][j], rings[0][k]))
+        tris.append((bottom, rings[-1][k], rings[-1][j]))
+    for a, b in zip(rings, rings[1:]):
+        for j in range(nv):
+            k = (j + 1) % nv
+            tris.append((a[j], b[j], b[k]))
+            tris.append((a[j], b[k], a[k]))
+    return verts, tris
+
+
+def plate():
+    def f(t):
+        return math.copysign(abs(t) ** 0.25, t)
+
+    def point(th, ph):
+        eta = math.pi / 2 - th
+        return (f(math.cos(eta)) * f(math.cos(ph)), f(math.cos(eta)) * f(math.sin(ph)),
+                0.05 * f(math.sin(eta)))
+
+    return grid_surface(point)
+
+
+def spiky():
+    axes = [(1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1)]
+
+    def point(th, ph):
+        d = (math.sin(th) * math.cos(ph), math.sin(th) * math.sin(ph), math.cos(th))
+        r = 0.6
+        for a in axes:
+            c = max(-1.0, min(1.0, sum(x * y for x, y in zip(a, d))))
+            r += 0.9 * math.exp(-(math.acos(c) / 0.15) ** 2)
+        return (r * d[0], r * d[1], r * d[2])
+
+    return grid_surface(point, 400, 800)
+
+
 def area(p, q, r):
     u = [q[i] - p[i] for i in range(3)]
     v = [r[i] - p[i] for i in range(3)]
@@ -131,7 +190,8 @@ def main():
     if len(args) != 4:
         sys.exit(__doc__)
     shape, n, seed, outdir = args[0], int(float(args[1])), int(args[2]), args[3]
-    verts, tris = {'candlestick': candlestick, 'dumbbell': dumbbell, 'bumpy': bumpy}[shape]()
+    verts, tris = {'candlestick': candlestick, 'dumbbell': dumbbell, 'bumpy': bumpy,
+                   'plate': plate, 'spiky': spiky}[shape]()
     zs = [v[2] for v in verts]
     z0, z1 = min(zs), max(zs)
     weights = []

@@ -220,6 +220,10 @@ private:
   trySet(std::vector<std::uint32_t>& set);
   bool
   linkIsOneCycle(std::uint32_t v, std::uint32_t start) const;
+  std::vector<std::uint32_t>
+  starOf(std::uint32_t v, std::uint32_t start, bool only_open = false) const;
+  bool
+  closePinch(std::uint32_t v, std::uint32_t start, std::vector<std::uint32_t>& set);
   bool
   edgeOnBoundary(std::uint32_t c, int i, int j) const;
   bool
@@ -243,13 +247,12 @@ private:
   Inflation out_;
 };
 
-/** With the solid as it is now: is the boundary around vertex v (whose star
- * contains the cell \a start) one cycle of edges? An empty link (v buried
- * or not reached) is not. */
-bool
-Inflator::linkIsOneCycle(std::uint32_t v, std::uint32_t start) const
+/** The cells around vertex v, from \a start (which holds v) across the
+ * faces that hold v; with \a only_open, only those not in the solid, found
+ * through each other. */
+std::vector<std::uint32_t>
+Inflator::starOf(std::uint32_t v, std::uint32_t start, bool only_open) const
 {
-  // The star of v, from start across the faces that hold v.
   std::vector<std::uint32_t> star{start}, stack{start};
   while (!stack.empty()) {
     const std::uint32_t c = stack.back();
@@ -259,12 +262,24 @@ Inflator::linkIsOneCycle(std::uint32_t v, std::uint32_t start) const
       if (j == iv)
         continue;
       const std::uint32_t n = dt_.neighbor(c, j);
+      if (only_open && out_.solid[n])
+        continue;
       if (std::find(star.begin(), star.end(), n) == star.end()) {
         star.push_back(n);
         stack.push_back(n);
       }
     }
   }
+  return star;
+}
+
+/** With the solid as it is now: is the boundary around vertex v (whose star
+ * contains the cell \a start) one cycle of edges? An empty link (v buried
+ * or not reached) is not. */
+bool
+Inflator::linkIsOneCycle(std::uint32_t v, std::uint32_t start) const
+{
+  const std::vector<std::uint32_t> star = starOf(v, start);
   // Link edges: for each boundary face through v, the edge opposite v.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
   for (const std::uint32_t c : star) {
@@ -381,6 +396,48 @@ Inflator::eulerUnchanged(const std::vector<std::uint32_t>& set) const
   return delta == 0;
 }
 
+/** With the set on trial solid: if the cells around v not in the solid fall
+ * into two or more cones (v pinched), put every cone but one into \a set —
+ * not the one that holds an infinite cell, else not the largest — and say
+ * so. Nothing to close (one cone, or v buried): false. */
+bool
+Inflator::closePinch(std::uint32_t v, std::uint32_t start, std::vector<std::uint32_t>& set)
+{
+  std::vector<std::vector<std::uint32_t>> cones;
+  std::vector<std::uint32_t> seen;
+  for (const std::uint32_t c : starOf(v, start)) {
+    if (out_.solid[c] || std::find(seen.begin(), seen.end(), c) != seen.end())
+      continue;
+    cones.push_back(starOf(v, c, true));
+    seen.insert(seen.end(), cones.back().begin(), cones.back().end());
+  }
+  if (cones.size() < 2)
+    return false;
+  std::size_t keep = 0;
+  for (std::size_t k = 0; k < cones.size(); ++k) {
+    const bool infinite = std::any_of(
+        cones[k].begin(), cones[k].end(), [&](std::uint32_t c) { return dt_.isInfinite(c); });
+    if (infinite) {
+      keep = k;
+      break;
+    }
+    if (cones[k].size() > cones[keep].size())
+      keep = k;
+  }
+  for (std::size_t k = 0; k < cones.size(); ++k) {
+    if (k == keep)
+      continue;
+    for (const std::uint32_t c : cones[k]) {
+      if (dt_.isInfinite(c))
+        return false; // two cones open to infinity: v would be buried on one side
+      set.push_back(c);
+      out_.solid[c] = 1;
+      in_set_[c] = 1;
+    }
+  }
+  return true;
+}
+
 /** Can \a set be added at once (every vertex's link one cycle, the Euler
  * characteristic unchanged)? Tentatively solid while it is checked; in_set_
  * tells what was solid before. Where a vertex's link fails, its cells leave
@@ -394,18 +451,25 @@ Inflator::trySet(std::vector<std::uint32_t>& set)
       out_.solid[c] = 1;
       in_set_[c] = 1;
     }
-    std::uint32_t failed = kInf;
+    std::uint32_t failed = kInf, where = kInf;
     for (std::size_t k = 0; k < set.size() && failed == kInf; ++k)
       for (int i = 0; i < 4 && failed == kInf; ++i)
-        if (!linkIsOneCycle(dt_.vertex(set[k], i), set[k]))
+        if (!linkIsOneCycle(dt_.vertex(set[k], i), set[k])) {
           failed = dt_.vertex(set[k], i);
+          where = set[k];
+        }
     ok = failed == kInf && eulerUnchanged(set);
+    // A pinch at the failed vertex is closed by taking in all but one of the
+    // open cones around it; else the set gives up the vertex's cells.
+    const bool closed = failed != kInf && closePinch(failed, where, set);
     for (const std::uint32_t c : set) {
       out_.solid[c] = 0;
       in_set_[c] = 0;
     }
     if (failed == kInf)
       break; // the Euler characteristic changed: a smaller set would not mend that
+    if (closed)
+      continue;
     set.erase(std::remove_if(set.begin(),
                              set.end(),
                              [&](std::uint32_t c) { return dt_.indexOf(c, failed) >= 0; }),
