@@ -435,6 +435,7 @@ Inflator::closePinch(std::uint32_t v, std::uint32_t start, std::vector<std::uint
       in_set_[c] = 1;
     }
   }
+  ++out_.pinches_closed;
   return true;
 }
 
@@ -461,7 +462,7 @@ Inflator::trySet(std::vector<std::uint32_t>& set)
     ok = failed == kInf && eulerUnchanged(set);
     // A pinch at the failed vertex is closed by taking in all but one of the
     // open cones around it; else the set gives up the vertex's cells.
-    const bool closed = failed != kInf && closePinch(failed, where, set);
+    const bool closed = failed != kInf && options_.close_pinches && closePinch(failed, where, set);
     for (const std::uint32_t c : set) {
       out_.solid[c] = 0;
       in_set_[c] = 0;

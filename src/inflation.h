@@ -34,6 +34,7 @@ struct Inflation
   std::size_t added_outside = 0;    ///< cells labelled outside, added to reach a vertex
   std::size_t inside_left_out = 0;  ///< cells labelled inside never added
   std::size_t sets_filled = 0;      ///< groups of left-out inside cells added at once
+  std::size_t pinches_closed = 0;   ///< pinches closed by taking open cones into a set
   int rescue_rounds = 0;
   bool cancelled = false; ///< rings widened to reach the last vertices
 };
@@ -44,6 +45,9 @@ struct InflationOptions
    * as one set, where that keeps a Hamilton polyhedron. */
   bool fill_sets = true;
   std::size_t max_set_cells = 2048;
+  /** Where a set pinches a vertex, take in all but one of the open cones
+   * around it (else the set gives the vertex's cells up). */
+  bool close_pinches = true;
   /** Rings of cells around a vertex not yet reached in which cells labelled
    * outside may fill dents, widened one ring at a time up to this. */
   int rescue_rings = 4;

@@ -244,6 +244,8 @@ TEST(Inflation, SolidOfARealScanIsABallThroughEveryPoint)
 // Without its repairs (the left-out sets, the rescue rings) the growth stops
 // short on a real scan (the bundled lamppost: 1,745 of 1,757 points); with
 // them it reaches every point and the result is a Hamilton polyhedron.
+// Closing pinches takes more of the labelled inside in (measured: 93 cells
+// labelled inside left out, against 171 without).
 TEST(Inflation, RepairsReachThePointsTheGrowthMissed)
 {
   std::vector<double> xyz;
@@ -262,6 +264,13 @@ TEST(Inflation, RepairsReachThePointsTheGrowthMissed)
   EXPECT_LT(short_of.vertices_reached, dt.numVertices());
   ASSERT_EQ(full.vertices_reached, dt.numVertices());
   EXPECT_GT(full.sets_filled + std::size_t(full.rescue_rounds), 0u);
+  // Closing pinches lets more of the labelled inside in.
+  pcl_gamma::detail::InflationOptions no_pinches;
+  no_pinches.close_pinches = false;
+  const pcl_gamma::detail::Inflation open = pcl_gamma::detail::inflate(dt, labels, no_pinches);
+  EXPECT_GT(full.pinches_closed, 0u);
+  EXPECT_EQ(open.pinches_closed, 0u);
+  EXPECT_LT(full.inside_left_out, open.inside_left_out);
   pcl_gamma::ConstrictionOptions o;
   o.initial_solid = std::make_shared<std::vector<char>>(full.solid);
   const pcl_gamma::ConstrictionResult r = pcl_gamma::constrict(dt, o);
