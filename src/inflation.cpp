@@ -5,8 +5,6 @@
 #include "inflation.h"
 
 #include <algorithm>
-#include <array>
-#include <cstdlib>
 #include <queue>
 #include <utility>
 
@@ -37,11 +35,9 @@ struct Candidate
   }
 };
 
-/** Tries of a left-out set, each without the cells of the vertex whose link
- * failed in the one before. */
+/** Tries of a left-out set: after each failed one the set closes the pinch
+ * at the vertex whose link failed, or gives up that vertex's cells. */
 constexpr int kSetAttempts = 64;
-/** Rings of cells by which a set that would close a handle is widened. */
-constexpr int kTunnelRings = 2;
 /** Rounds of set filling and growth. */
 constexpr int kSetRounds = 4;
 
@@ -511,27 +507,7 @@ Inflator::fillLeftOutSets()
     }
     if (set.size() > options_.max_set_cells)
       continue;
-    // A set that would close a handle may be held open by a thin tunnel of
-    // cells labelled outside: widen it by the cells next to it and try again.
-    std::vector<std::uint32_t> widened = set;
-    bool ok = trySet(set);
-    for (int ring = 0; ring < kTunnelRings && !ok; ++ring) {
-      const std::size_t n = widened.size();
-      for (const std::uint32_t c : widened)
-        in_set_[c] = 1;
-      for (std::size_t k = 0; k < n; ++k)
-        for (int i = 0; i < 4; ++i) {
-          const std::uint32_t m = dt_.neighbor(widened[k], i);
-          if (!out_.solid[m] && !dt_.isInfinite(m) && !in_set_[m]) {
-            in_set_[m] = 1;
-            widened.push_back(m);
-          }
-        }
-      for (const std::uint32_t c : widened)
-        in_set_[c] = 0;
-      set = widened;
-      ok = trySet(set);
-    }
+    const bool ok = trySet(set);
     if (!ok)
       continue;
     for (const std::uint32_t c : set)
