@@ -6,11 +6,12 @@
 #   bench/run_fidelity.sh BUILD/bench/pcl_gamma_bench OUTDIR
 #
 # 1. Generates candlestick, dumbbell and bumpy samples of 10^4 points
-#    (area-uniform and --uneven, seed 1) and bumpy 10^5 (area-uniform) with
-#    bench/make_shapes.py.
+#    (area-uniform and --uneven, seed 1), the held-out plate and spiky (10^4,
+#    area-uniform) and bumpy 10^5 (area-uniform) with bench/make_shapes.py.
 # 2. Runs `pcl_gamma_bench compare POINTS TRUTH --out-dir OUTDIR` on each and
 #    on the closed models of SHARED (default /work/shared/data) that exist:
-#    bunny.off, spot.obj, fandisk.off, cheburashka.off, elephant.off, with
+#    bunny.off, spot.obj, fandisk.off, cheburashka.off, elephant.off and the
+#    held-out sphere.off, with
 #    the .xyz copies next to them as the points. JSON lines go to
 #    OUTDIR/fidelity.jsonl, meshes to OUTDIR/<set>_<method>.ply. Each set is
 #    run a second time with --refine --no-afsr (REFINE=0: not), meshes
@@ -52,12 +53,17 @@ for shape in candlestick dumbbell bumpy; do
     sets+=("$stem.xyz $stem.off")
   done
 done
+# Held out: shapes added after the methods were tuned on the others.
+for shape in plate spiky; do
+  stem=$("$python" "$here/make_shapes.py" "$shape" 10000 1 "$outdir") || exit 1
+  sets+=("$stem.xyz $stem.off")
+done
 if [ "${BUMPY_100K:-1}" != 0 ]; then
   stem=$("$python" "$here/make_shapes.py" bumpy 100000 1 "$outdir") || exit 1
   sets+=("$stem.xyz $stem.off")
 fi
 # The closed models of the shared data (elephant is genus 3).
-for model in bunny.off spot.obj fandisk.off cheburashka.off elephant.off; do
+for model in bunny.off spot.obj fandisk.off cheburashka.off elephant.off sphere.off; do
   if [ -f "$shared/$model" ] && [ -f "$shared/$model.xyz" ]; then
     sets+=("$shared/$model.xyz $shared/$model")
   else
@@ -109,7 +115,7 @@ png_rule="the synthetic 10^4 area-uniform sets only (the shared models stay out 
 for p in "${pngs[@]}"; do
   case "$(basename "$p")" in
   *_uneven_*) ;;
-  candlestick_10000_* | dumbbell_10000_* | bumpy_10000_*) keep+=("$p") ;;
+  candlestick_10000_* | dumbbell_10000_* | bumpy_10000_* | plate_10000_* | spiky_10000_*) keep+=("$p") ;;
   esac
 done
 mkdir -p "$here/fidelity"
@@ -149,7 +155,10 @@ for r in rows:
 by = {(r['set'], r['label']): r for r in rows}
 notes = {'elephant': ' (genus 3: no genus-0 mesh such as a Hamilton polyhedron can match it; '
                      'the validator also rejects a perfect genus-3 mesh, by its Euler characteristic)',
-         'bunny': '', 'spot': '', 'fandisk': '', 'cheburashka': ''}
+         'bunny': '', 'spot': '', 'fandisk': '', 'cheburashka': '',
+         'plate_10000': ' (held out: added after the tuning)',
+         'spiky_10000': ' (held out: added after the tuning)',
+         'sphere': ' (held out: 162 points on one sphere, all co-spherical)'}
 
 def yn(b):
     return 'yes' if b else 'no'
@@ -222,7 +231,8 @@ for s in sets:
         cells.append('%s / %s' % tuple(ratio(r[k], a[k]) for k in
                                        ['mean_mesh_to_truth', 'mean_truth_to_mesh'])
                      if r and a else '-')
-    name = s + (' (genus 3)' if s == 'elephant' else '')
+    name = s + (' (genus 3)' if s == 'elephant' else '') + (
+        ' (held out)' if s in ('plate_10000', 'spiky_10000', 'sphere') else '')
     L.append('| %s | %s |' % (name, ' | '.join(cells)))
 L.append('')
 for s in sets:
