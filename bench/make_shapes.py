@@ -26,10 +26,37 @@ import random
 import sys
 
 
+def stitch(rings, first, last, revolution_order):
+    """The triangles of a closed surface: a fan from the pole `first` to the
+    first ring, bands between consecutive rings, a fan from the last ring to
+    `last`. revolution_order: the orientation and order of revolution()
+    (rings from bottom to top); else that of the (theta, phi) grids."""
+    tris = []
+    n = len(rings[0])
+    for j in range(n):
+        k = (j + 1) % n
+        if revolution_order:
+            tris.append((first, rings[0][k], rings[0][j]))
+            tris.append((last, rings[-1][j], rings[-1][k]))
+        else:
+            tris.append((first, rings[0][j], rings[0][k]))
+            tris.append((last, rings[-1][k], rings[-1][j]))
+    for a, b in zip(rings, rings[1:]):
+        for j in range(n):
+            k = (j + 1) % n
+            if revolution_order:
+                tris.append((a[j], a[k], b[k]))
+                tris.append((a[j], b[k], b[j]))
+            else:
+                tris.append((a[j], b[j], b[k]))
+                tris.append((a[j], b[k], a[k]))
+    return tris
+
+
 def revolution(profile, nz, nt):
     """A closed surface of revolution about z; profile(s) -> (r, z), s in [0, 1],
     r = 0 at both ends."""
-    verts, tris = [], []
+    verts = []
     rings = []
     for i in range(1, nz):
         r, z = profile(i / nz)
@@ -43,16 +70,7 @@ def revolution(profile, nz, nt):
     verts.append((0.0, 0.0, profile(0.0)[1]))
     top = len(verts)
     verts.append((0.0, 0.0, profile(1.0)[1]))
-    for j in range(nt):
-        k = (j + 1) % nt
-        tris.append((bottom, rings[0][k], rings[0][j]))
-        tris.append((top, rings[-1][j], rings[-1][k]))
-    for a, b in zip(rings, rings[1:]):
-        for j in range(nt):
-            k = (j + 1) % nt
-            tris.append((a[j], a[k], b[k]))
-            tris.append((a[j], b[k], b[j]))
-    return verts, tris
+    return verts, stitch(rings, bottom, top, True)
 
 
 def smoothstep(a, b, x):
@@ -94,7 +112,7 @@ def dumbbell():
 
 
 def bumpy():
-    verts, tris = [], []
+    verts = []
     nu, nv = 300, 600
     rings = []
     for i in range(1, nu):
@@ -111,22 +129,13 @@ def bumpy():
     verts.append((0.0, 0.0, 1.0))
     bottom = len(verts)
     verts.append((0.0, 0.0, -1.0))
-    for j in range(nv):
-        k = (j + 1) % nv
-        tris.append((top, rings[0][j], rings[0][k]))
-        tris.append((bottom, rings[-1][k], rings[-1][j]))
-    for a, b in zip(rings, rings[1:]):
-        for j in range(nv):
-            k = (j + 1) % nv
-            tris.append((a[j], b[j], b[k]))
-            tris.append((a[j], b[k], a[k]))
-    return verts, tris
+    return verts, stitch(rings, top, bottom, False)
 
 
 def grid_surface(point, nu=300, nv=600):
     """A closed surface from point(theta, phi), theta in (0, pi) by rings and
     the two poles."""
-    verts, tris = [], []
+    verts = []
     rings = []
     for i in range(1, nu):
         th = math.pi * i / nu
@@ -139,17 +148,7 @@ def grid_surface(point, nu=300, nv=600):
     verts.append(point(0.0, 0.0))
     bottom = len(verts)
     verts.append(point(math.pi, 0.0))
-    for j in range(nv):
-        k = (j + 1) % nv
-        tris.append((top, rings[0][j], rings[0][k]))
-        tris.append((bottom, rings[-1][k], rings[-1][j]))
-    for a, b in zip(rings, rings[1:]):
-        for j in range(nv):
-            k = (j + 1) % nv
-            tris.append((a[j], b[j], b[k]))
-            tris.append((a[j], b[k], a[k]))
-    return verts, tris
-
+    return verts, stitch(rings, top, bottom, False)
 
 def plate():
     def f(t):

@@ -135,6 +135,47 @@ cellVolume(const pcl_gamma::Delaunay3D& dt, std::uint32_t c)
          6.0;
 }
 
+/** The bundled points test/data/NAME, or a failed assertion. */
+std::vector<double>
+bundled(const std::string& name)
+{
+  std::vector<double> xyz;
+  std::string error;
+  EXPECT_TRUE(pcl_gamma::readXyz(std::string(PCL_GAMMA_TEST_DATA_DIR) + "/" + name, xyz, &error))
+      << error;
+  return xyz;
+}
+
+/** The first point of each group of equal points. */
+std::vector<std::uint32_t>
+distinctVertices(const std::vector<double>& xyz)
+{
+  std::vector<std::uint32_t> vertices;
+  std::set<std::array<double, 3>> seen;
+  for (std::uint32_t i = 0; i < xyz.size() / 3; ++i)
+    if (seen.insert({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}).second)
+      vertices.push_back(i);
+  return vertices;
+}
+
+/** The constriction from \a solid (which changes nothing once every point is
+ * on it), checked by the independent Hamilton validator. */
+pcl_gamma::ConstrictionResult
+expectHamiltonFromSolid(const pcl_gamma::Delaunay3D& dt,
+                        const std::vector<double>& xyz,
+                        const std::vector<char>& solid)
+{
+  pcl_gamma::ConstrictionOptions o;
+  o.initial_solid = std::make_shared<std::vector<char>>(solid);
+  pcl_gamma::ConstrictionResult r = pcl_gamma::constrict(dt, o);
+  EXPECT_TRUE(r.complete()) << r.message;
+  EXPECT_EQ(r.removed_one_face + r.removed_two_face, 0u);
+  std::string why;
+  EXPECT_TRUE(pcl_gamma_test::isHamiltonPolyhedron(xyz, distinctVertices(xyz), r.triangles, &why))
+      << why;
+  return r;
+}
+
 // The labels against the exact inside test, weighted by volume (slivers on
 // the surface may go either way and do not matter). Measured: 99.9 % of the
 // inside-labelled volume is inside and 99.9 % of the true inside is labelled
@@ -207,11 +248,7 @@ TEST(Inflation, NecksCloserThanTheCarving)
 // it (the refinement's starting point) changes nothing.
 TEST(Inflation, SolidOfARealScanIsABallThroughEveryPoint)
 {
-  std::vector<double> xyz;
-  std::string error;
-  ASSERT_TRUE(
-      pcl_gamma::readXyz(std::string(PCL_GAMMA_TEST_DATA_DIR) + "/bunny.pcd.xyz", xyz, &error))
-      << error;
+  const std::vector<double> xyz = bundled("bunny.pcd.xyz");
   pcl_gamma::Delaunay3D dt;
   ASSERT_TRUE(dt.build(xyz));
   const pcl_gamma::detail::CellLabels labels = pcl_gamma::detail::labelCells(dt);
@@ -225,19 +262,8 @@ TEST(Inflation, SolidOfARealScanIsABallThroughEveryPoint)
     }
   }
   EXPECT_EQ(solid, grown.added_inside + grown.added_outside);
-  pcl_gamma::ConstrictionOptions o;
-  o.initial_solid = std::make_shared<std::vector<char>>(grown.solid);
-  const pcl_gamma::ConstrictionResult r = pcl_gamma::constrict(dt, o);
-  ASSERT_TRUE(r.complete()) << r.message;
+  const pcl_gamma::ConstrictionResult r = expectHamiltonFromSolid(dt, xyz, grown.solid);
   EXPECT_EQ(r.interior_cells.size(), solid);
-  EXPECT_EQ(r.removed_one_face + r.removed_two_face, 0u);
-  std::vector<std::uint32_t> vertices;
-  std::set<std::array<double, 3>> seen;
-  for (std::uint32_t i = 0; i < xyz.size() / 3; ++i)
-    if (seen.insert({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}).second)
-      vertices.push_back(i);
-  std::string why;
-  EXPECT_TRUE(pcl_gamma_test::isHamiltonPolyhedron(xyz, vertices, r.triangles, &why)) << why;
   EXPECT_GT(r.volume, 0.0);
 }
 
@@ -248,11 +274,7 @@ TEST(Inflation, SolidOfARealScanIsABallThroughEveryPoint)
 // labelled inside left out, against 171 without).
 TEST(Inflation, RepairsReachThePointsTheGrowthMissed)
 {
-  std::vector<double> xyz;
-  std::string error;
-  ASSERT_TRUE(
-      pcl_gamma::readXyz(std::string(PCL_GAMMA_TEST_DATA_DIR) + "/lamppost.pcd.xyz", xyz, &error))
-      << error;
+  const std::vector<double> xyz = bundled("lamppost.pcd.xyz");
   pcl_gamma::Delaunay3D dt;
   ASSERT_TRUE(dt.build(xyz));
   const pcl_gamma::detail::CellLabels labels = pcl_gamma::detail::labelCells(dt);
@@ -264,6 +286,7 @@ TEST(Inflation, RepairsReachThePointsTheGrowthMissed)
   EXPECT_LT(short_of.vertices_reached, dt.numVertices());
   ASSERT_EQ(full.vertices_reached, dt.numVertices());
   EXPECT_GT(full.sets_filled + std::size_t(full.rescue_rounds), 0u);
+  expectHamiltonFromSolid(dt, xyz, full.solid);
   // Closing pinches lets more of the labelled inside in.
   pcl_gamma::detail::InflationOptions no_pinches;
   no_pinches.close_pinches = false;
@@ -271,17 +294,6 @@ TEST(Inflation, RepairsReachThePointsTheGrowthMissed)
   EXPECT_GT(full.pinches_closed, 0u);
   EXPECT_EQ(open.pinches_closed, 0u);
   EXPECT_LT(full.inside_left_out, open.inside_left_out);
-  pcl_gamma::ConstrictionOptions o;
-  o.initial_solid = std::make_shared<std::vector<char>>(full.solid);
-  const pcl_gamma::ConstrictionResult r = pcl_gamma::constrict(dt, o);
-  ASSERT_TRUE(r.complete()) << r.message;
-  std::vector<std::uint32_t> vertices;
-  std::set<std::array<double, 3>> seen;
-  for (std::uint32_t i = 0; i < xyz.size() / 3; ++i)
-    if (seen.insert({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}).second)
-      vertices.push_back(i);
-  std::string why;
-  EXPECT_TRUE(pcl_gamma_test::isHamiltonPolyhedron(xyz, vertices, r.triangles, &why)) << why;
 }
 
 // Where the inflation cannot reach every point (a rotated 8^3 lattice: 511 of
@@ -290,11 +302,7 @@ TEST(Inflation, RepairsReachThePointsTheGrowthMissed)
 // needs another such input: it is the only one that sees the fall-back.
 TEST(Inflation, FallsBackToTheCarving)
 {
-  std::vector<double> xyz;
-  std::string error;
-  ASSERT_TRUE(pcl_gamma::readXyz(
-      std::string(PCL_GAMMA_TEST_DATA_DIR) + "/inflation/grid8_rotated.xyz", xyz, &error))
-      << error;
+  const std::vector<double> xyz = bundled("inflation/grid8_rotated.xyz");
   pcl_gamma::ReconstructionOptions on, off;
   off.inflate = false;
   const pcl_gamma::Reconstruction a = pcl_gamma::reconstruct(xyz.data(), xyz.size() / 3, on);
