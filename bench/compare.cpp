@@ -275,28 +275,6 @@ largeFaces(const std::vector<double>& xyz, const std::vector<Triangle>& triangle
       std::count_if(area.begin(), area.end(), [&](double a) { return a > 10.0 * med; }));
 }
 
-bool
-writePly(const std::string& path,
-         const std::vector<double>& xyz,
-         const std::vector<Triangle>& triangles)
-{
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f)
-    return false;
-  const std::size_t n = xyz.size() / 3;
-  std::fprintf(f,
-               "ply\nformat ascii 1.0\nelement vertex %zu\nproperty double x\nproperty double "
-               "y\nproperty double z\nelement face %zu\nproperty list uchar int "
-               "vertex_indices\nend_header\n",
-               n,
-               triangles.size());
-  for (std::size_t i = 0; i < n; ++i)
-    std::fprintf(f, "%.17g %.17g %.17g\n", xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
-  for (const Triangle& t : triangles)
-    std::fprintf(f, "3 %u %u %u\n", t[0], t[1], t[2]);
-  return std::fclose(f) == 0;
-}
-
 /** \brief POINTS' file name without its directory, its ".xyz" and then an
  * ".off" or ".obj" ("/data/bunny.off.xyz" -> "bunny"). */
 std::string
@@ -353,7 +331,7 @@ report(const Input& in,
   if (!in.out_dir.empty()) {
     const bool refined = in.refine && method != "afsr";
     mesh_file = in.out_dir + "/" + in.stem + "_" + method + (refined ? "_refine" : "") + ".ply";
-    if (!writePly(mesh_file, in.xyz, triangles)) {
+    if (!writeAsciiPly(mesh_file, in.xyz, triangles)) {
       std::fprintf(stderr, "pcl_gamma_bench: compare: cannot write '%s'\n", mesh_file.c_str());
       mesh_file.clear();
     }

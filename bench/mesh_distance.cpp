@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
@@ -194,6 +195,28 @@ readMesh(const std::string& path, Mesh& mesh, std::string& error)
     return false;
   }
   return true;
+}
+
+bool
+writeAsciiPly(const std::string& path,
+              const std::vector<double>& xyz,
+              const std::vector<std::array<std::uint32_t, 3>>& triangles)
+{
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f)
+    return false;
+  const std::size_t n = xyz.size() / 3;
+  std::fprintf(f,
+               "ply\nformat ascii 1.0\nelement vertex %zu\nproperty double x\nproperty double "
+               "y\nproperty double z\nelement face %zu\nproperty list uchar int "
+               "vertex_indices\nend_header\n",
+               n,
+               triangles.size());
+  for (std::size_t i = 0; i < n; ++i)
+    std::fprintf(f, "%.17g %.17g %.17g\n", xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+  for (const auto& t : triangles)
+    std::fprintf(f, "3 %u %u %u\n", t[0], t[1], t[2]);
+  return std::fclose(f) == 0;
 }
 
 namespace

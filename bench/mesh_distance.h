@@ -94,6 +94,14 @@ endsWith(const std::string& s, const std::string& suffix);
 bool
 readMesh(const std::string& path, Mesh& mesh, std::string& error);
 
+/** \brief Writes x,y,z triples and triangles as an ASCII PLY (17 significant
+ * digits, so the vertices read back exactly); false when the file cannot be
+ * written. */
+bool
+writeAsciiPly(const std::string& path,
+              const std::vector<double>& xyz,
+              const std::vector<std::array<std::uint32_t, 3>>& triangles);
+
 /** \brief Sampled distances between a mesh and the truth, divided by the
  * diagonal of the truth's bounding box (NaN where a mesh has no area). */
 struct MeshDistances

@@ -17,6 +17,7 @@
 
 #include "commands.h"
 #include "measure.h"
+#include "mesh_distance.h"
 
 #include <pcl_gamma/augmentation.h>
 #include <pcl_gamma/constriction.h>
@@ -40,28 +41,6 @@ double
 secondsSince(Clock::time_point t0)
 {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-bool
-writePly(const std::string& path,
-         const std::vector<double>& xyz,
-         const pcl_gamma::ConstrictionResult& r)
-{
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f)
-    return false;
-  const std::size_t n = xyz.size() / 3;
-  std::fprintf(f,
-               "ply\nformat ascii 1.0\nelement vertex %zu\nproperty double x\nproperty double "
-               "y\nproperty double z\nelement face %zu\nproperty list uchar int "
-               "vertex_indices\nend_header\n",
-               n,
-               r.triangles.size());
-  for (std::size_t i = 0; i < n; ++i)
-    std::fprintf(f, "%.17g %.17g %.17g\n", xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
-  for (const auto& t : r.triangles)
-    std::fprintf(f, "3 %u %u %u\n", t[0], t[1], t[2]);
-  return std::fclose(f) == 0;
 }
 
 } // namespace
@@ -157,7 +136,7 @@ runReconstruct(int argc, char** argv)
               jsonNumber(median(t_constriction)).c_str(),
               jsonNumber(median(t_augmentation)).c_str(),
               jsonNumber(rss < 0 ? std::nan("") : double(rss) / double(n)).c_str());
-  if (!out.empty() && !writePly(out, xyz, result)) {
+  if (!out.empty() && !writeAsciiPly(out, xyz, result.triangles)) {
     std::fprintf(stderr, "pcl_gamma_bench: reconstruct: cannot write '%s'\n", out.c_str());
     return 1;
   }

@@ -164,21 +164,19 @@ labelCells(const Delaunay3D& dt)
         pole1[p] = c;
     }
   }
-  // Direction from p to its first pole.
-  auto poleDirection = [&](std::uint32_t p, double* dir) {
-    if (on_hull[p]) {
-      for (int j = 0; j < 3; ++j)
-        dir[j] = normal[3 * p + j];
-    }
-    else {
-      for (int j = 0; j < 3; ++j)
-        dir[j] = sphere[pole1[p]].centre[j] - point(p)[j];
-    }
+  // The unit direction from each vertex to its first pole, once per vertex.
+  std::vector<double> pole_dir(3 * np, 0.0);
+  for (std::uint32_t p = 0; p < np; ++p) {
+    if (!on_hull[p] && pole1[p] == kNone)
+      continue;
+    double* dir = &pole_dir[3 * std::size_t(p)];
+    for (int j = 0; j < 3; ++j)
+      dir[j] = on_hull[p] ? normal[3 * p + j] : sphere[pole1[p]].centre[j] - point(p)[j];
     const double n = std::sqrt(dot3(dir, dir));
     if (n > 0.0)
       for (int j = 0; j < 3; ++j)
         dir[j] /= n;
-  };
+  }
   std::vector<double> pole2_cos(np, 0.0);
   for (std::uint32_t c = 0; c < nc; ++c) {
     if (dt.isInfinite(c) || !std::isfinite(sphere[c].radius))
@@ -187,8 +185,8 @@ labelCells(const Delaunay3D& dt)
       const std::uint32_t p = dt.vertex(c, i);
       if (!on_hull[p] && pole1[p] == kNone)
         continue;
-      double dir[3], e[3];
-      poleDirection(p, dir);
+      const double* dir = &pole_dir[3 * std::size_t(p)];
+      double e[3];
       for (int j = 0; j < 3; ++j)
         e[j] = sphere[c].centre[j] - point(p)[j];
       const double ne = std::sqrt(dot3(e, e));
@@ -212,8 +210,6 @@ labelCells(const Delaunay3D& dt)
     out.radius[c] = sphere[c].radius;
   std::vector<char> done(nc, 0);
   BucketQueue queue;
-  // Per vertex, the cells it is a pole of: found through the vertices of a
-  // labelled cell.
   // An offer no better than one the cell already has for that label is
   // dropped: it could only ever pop as stale.
   std::vector<float> best[2] = {std::vector<float>(nc, -3.0f), std::vector<float>(nc, -3.0f)};

@@ -9,6 +9,7 @@
 #include "face_sphere.h"
 #include "hull_check.h"
 #include "signed_volume.h"
+#include "vertex_link.h"
 
 #include <pcl_gamma/constriction.h>
 #include <pcl_gamma/predicates.h>
@@ -496,67 +497,14 @@ Constrictor::circumradius(std::uint32_t c) const
 }
 
 /** With the cells flagged in \a in_set removed too: is the link of vertex
- * v (in the star of v, found from the cell \a start around v) one cycle? An
- * empty link means v would leave the surface; a vertex of degree four a
- * pinched vertex or an edge in four faces. */
+ * v (found from the cell \a start around v) one cycle? */
 bool
 Constrictor::linkIsOneCycle(std::uint32_t v,
                             std::uint32_t start,
                             const std::vector<char>& in_set) const
 {
-  auto gone = [&](std::uint32_t c) { return state_[c].removed || in_set[c]; };
-  // The star of v: cells through faces that contain v.
-  std::vector<std::uint32_t> star{start};
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> link; // edges x-y
-  std::size_t visited = 0;
-  while (visited < star.size()) {
-    const std::uint32_t c = star[visited++];
-    int at = 0;
-    while (dt_.vertex(c, at) != v)
-      ++at;
-    for (int i = 0; i < 4; ++i) {
-      if (i == at)
-        continue;
-      const std::uint32_t n = dt_.neighbor(c, i);
-      if (!gone(c) && gone(n)) {
-        // The face opposite i contains v: its other two vertices are a link edge.
-        std::uint32_t e[2], k = 0;
-        for (int j = 0; j < 4; ++j)
-          if (j != i && j != at)
-            e[k++] = dt_.vertex(c, j);
-        link.emplace_back(e[0], e[1]);
-      }
-      if (std::find(star.begin(), star.end(), n) == star.end())
-        star.push_back(n);
-    }
-  }
-  if (link.size() < 3)
-    return false;
-  // One cycle: every link vertex in exactly two edges, and one walk covers all.
-  std::vector<std::uint32_t> ends;
-  for (const auto& e : link)
-    ends.insert(ends.end(), {e.first, e.second});
-  std::sort(ends.begin(), ends.end());
-  for (std::size_t k = 0; k < ends.size(); k += 2)
-    if (ends[k] != ends[k + 1] || (k + 2 < ends.size() && ends[k + 2] == ends[k]))
-      return false;
-  std::size_t steps = 1;
-  std::uint32_t at = link[0].second;
-  std::vector<char> used(link.size(), 0);
-  used[0] = 1;
-  while (at != link[0].first) {
-    bool moved = false;
-    for (std::size_t k = 0; k < link.size() && !moved; ++k)
-      if (!used[k] && (link[k].first == at || link[k].second == at)) {
-        used[k] = 1;
-        at = link[k].first == at ? link[k].second : link[k].first;
-        moved = true;
-        ++steps;
-      }
-    if (!moved)
-      return false;
-  }
-  return steps == link.size();
+  return detail::linkIsOneCycle(
+      dt_, v, start, [&](std::uint32_t c) { return !state_[c].removed && !in_set[c]; });
 }
 
 /** The surface with the cells of \a in_set removed too, checked whole: a

@@ -4,6 +4,8 @@
  */
 #include "inflation.h"
 
+#include "vertex_link.h"
+
 #include <algorithm>
 #include <queue>
 #include <utility>
@@ -214,13 +216,18 @@ private:
   fillLeftOutSets();
   bool
   trySet(std::vector<std::uint32_t>& set);
+  /** With the solid as it is now: is the boundary around v one cycle? */
   bool
-  linkIsOneCycle(std::uint32_t v, std::uint32_t start) const;
+  linkIsOneCycle(std::uint32_t v, std::uint32_t start) const
+  {
+    return detail::linkIsOneCycle(
+        dt_, v, start, [&](std::uint32_t c) { return out_.solid[c] != 0; });
+  }
   std::vector<std::uint32_t>
   starOf(std::uint32_t v, std::uint32_t start, bool only_open = false) const;
   bool
   closePinch(std::uint32_t v, std::uint32_t start, std::vector<std::uint32_t>& set);
-  bool
+  std::pair<bool, bool>
   edgeOnBoundary(std::uint32_t c, int i, int j) const;
   bool
   eulerUnchanged(const std::vector<std::uint32_t>& set) const;
@@ -269,78 +276,19 @@ Inflator::starOf(std::uint32_t v, std::uint32_t start, bool only_open) const
   return star;
 }
 
-/** With the solid as it is now: is the boundary around vertex v (whose star
- * contains the cell \a start) one cycle of edges? An empty link (v buried
- * or not reached) is not. */
-bool
-Inflator::linkIsOneCycle(std::uint32_t v, std::uint32_t start) const
-{
-  const std::vector<std::uint32_t> star = starOf(v, start);
-  // Link edges: for each boundary face through v, the edge opposite v.
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
-  for (const std::uint32_t c : star) {
-    if (!out_.solid[c])
-      continue;
-    const int iv = dt_.indexOf(c, v);
-    for (int j = 0; j < 4; ++j) {
-      if (j == iv || out_.solid[dt_.neighbor(c, j)])
-        continue;
-      std::uint32_t e[2];
-      int m = 0;
-      for (int k = 0; k < 4; ++k)
-        if (k != iv && k != j)
-          e[m++] = dt_.vertex(c, k);
-      edges.emplace_back(e[0], e[1]);
-    }
-  }
-  if (edges.size() < 3)
-    return false;
-  // One cycle: every link vertex in exactly two edges, and a walk from the
-  // first edge uses them all.
-  std::vector<std::uint32_t> ends;
-  for (const auto& e : edges) {
-    ends.push_back(e.first);
-    ends.push_back(e.second);
-  }
-  std::sort(ends.begin(), ends.end());
-  for (std::size_t i = 0; i < ends.size(); i += 2)
-    if (ends[i] != ends[i + 1] || (i + 2 < ends.size() && ends[i + 2] == ends[i]))
-      return false;
-  std::size_t walked = 1;
-  std::uint32_t prev = edges[0].first, cur = edges[0].second;
-  std::vector<char> used(edges.size(), 0);
-  used[0] = 1;
-  while (cur != edges[0].first) {
-    bool moved = false;
-    for (std::size_t k = 0; k < edges.size() && !moved; ++k) {
-      if (used[k])
-        continue;
-      if (edges[k].first == cur || edges[k].second == cur) {
-        used[k] = 1;
-        prev = cur;
-        cur = edges[k].first == cur ? edges[k].second : edges[k].first;
-        ++walked;
-        moved = true;
-      }
-    }
-    if (!moved)
-      return false;
-  }
-  (void)prev;
-  return walked == edges.size();
-}
-
-/** Is the edge (vertex(c,i), vertex(c,j)) on the boundary: are there solid
- * and non-solid cells around it? */
-bool
+/** Is the edge (vertex(c,i), vertex(c,j)) on the boundary, before and after
+ * the set on trial was made solid: are there solid and non-solid cells
+ * around it? One walk around the edge for both. */
+std::pair<bool, bool>
 Inflator::edgeOnBoundary(std::uint32_t c, int i, int j) const
 {
-  bool solid = false, other = false;
+  bool solid[2] = {false, false}, other[2] = {false, false}; // [before, after]
   dt_.anyCellAroundEdge(c, i, j, [&](std::uint32_t n) {
-    (out_.solid[n] ? solid : other) = true;
-    return solid && other;
+    (wasSolid(n) ? solid[0] : other[0]) = true;
+    (out_.solid[n] ? solid[1] : other[1]) = true;
+    return solid[0] && other[0] && solid[1] && other[1];
   });
-  return solid && other;
+  return {solid[0] && other[0], solid[1] && other[1]};
 }
 
 /** The set on trial has just been made solid. Does the boundary's Euler
@@ -360,25 +308,28 @@ Inflator::eulerUnchanged(const std::vector<std::uint32_t>& set) const
       const bool after = out_.solid[c] != out_.solid[n];
       delta += long(after) - long(before);
     }
-  // Edges, once each.
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> seen;
+  // Edges, once each: sorted by their vertices, the first of each run.
+  struct Edge
+  {
+    std::uint32_t a, b, cell;
+    int i, j;
+  };
+  std::vector<Edge> edges;
   for (const std::uint32_t c : set)
     for (int i = 0; i < 4; ++i)
       for (int j = i + 1; j < 4; ++j) {
-        std::uint32_t a = dt_.vertex(c, i), b = dt_.vertex(c, j);
-        if (a > b)
-          std::swap(a, b);
-        if (std::find(seen.begin(), seen.end(), std::make_pair(a, b)) != seen.end())
-          continue;
-        seen.emplace_back(a, b);
-        const bool after = edgeOnBoundary(c, i, j);
-        bool solid = false, other = false;
-        dt_.anyCellAroundEdge(c, i, j, [&](std::uint32_t n) {
-          (wasSolid(n) ? solid : other) = true;
-          return solid && other;
-        });
-        delta -= long(after) - long(solid && other);
+        const std::uint32_t a = dt_.vertex(c, i), b = dt_.vertex(c, j);
+        edges.push_back(Edge{std::min(a, b), std::max(a, b), c, i, j});
       }
+  std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
+    return x.a != y.a ? x.a < y.a : x.b < y.b;
+  });
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    if (k > 0 && edges[k].a == edges[k - 1].a && edges[k].b == edges[k - 1].b)
+      continue;
+    const std::pair<bool, bool> on = edgeOnBoundary(edges[k].cell, edges[k].i, edges[k].j);
+    delta -= long(on.second) - long(on.first);
+  }
   // Vertices: the set's vertices are all on the boundary after (their links
   // were checked); before, those in the solid were.
   std::vector<std::uint32_t> vertices;
