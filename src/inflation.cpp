@@ -70,15 +70,21 @@ public:
     if (seed == Delaunay3D::kNone)
       return out_;
     add(seed);
-    drain();
-    // Each filled set can make more cells addable one at a time, and those
-    // new sets.
-    for (int round = 0; round < kSetRounds && options_.fill_sets; ++round) {
-      const std::size_t before = out_.sets_filled;
-      fillLeftOutSets();
+    // The cells labelled inside first, with the sets they leave out; only
+    // then cells labelled outside to reach a vertex (one such cell added
+    // early can split a left-out set's surroundings into two cones).
+    for (const bool outside : {false, true}) {
+      outside_allowed_ = outside;
       drain();
-      if (out_.sets_filled == before)
-        break;
+      // Each filled set can make more cells addable one at a time, and
+      // those new sets.
+      for (int round = 0; round < kSetRounds && options_.fill_sets; ++round) {
+        const std::size_t before = out_.sets_filled;
+        fillLeftOutSets();
+        drain();
+        if (out_.sets_filled == before)
+          break;
+      }
     }
     // Vertices still outside: let cells labelled outside fill dents near
     // them too (two solid faces), in widening rings.
@@ -123,6 +129,8 @@ private:
   {
     while (!heap_.empty() && !out_.cancelled) {
       const Candidate e = heap_.top();
+      if (e.outside && !outside_allowed_)
+        return; // the heap pops the cells labelled inside first: none is left
       heap_.pop();
       queued_[e.cell] = 0;
       if (out_.solid[e.cell])
@@ -247,6 +255,7 @@ private:
   std::vector<char> in_set_; // per cell: in the set on trial
   std::vector<char> queued_; // per cell: in the heap
   std::size_t added_ = 0;
+  bool outside_allowed_ = true; // may drain() add cells labelled outside?
   Inflation out_;
 };
 
