@@ -55,6 +55,7 @@ add_library(pcl_gamma SHARED
   src/constriction.cpp
   src/cell_labels.cpp
   src/inflation.cpp
+  src/surface_flips.cpp
   src/simplex_meet.cpp
   src/uniform_grid.cpp
   src/surface.cpp

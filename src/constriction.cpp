@@ -6,6 +6,7 @@
 // hull bookkeeping, removability, and the greedy loop over a heap of
 // removable hull cells with lazy invalidation.
 
+#include "cell_faces.h"
 #include "face_sphere.h"
 #include "hull_check.h"
 #include "signed_volume.h"
@@ -24,9 +25,7 @@ namespace
 
 constexpr std::uint32_t kInf = Delaunay3D::kInfinite;
 
-// For a positively oriented cell, the face opposite vertex k, ordered so that
-// its normal points towards vertex k (into the cell).
-constexpr int kFaceTowards[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
+using detail::kFaceTowards;
 
 /** A removable hull cell waiting in the heap (16 bytes: four fit in a cache
  * line, which is what a 4-ary heap reads per level). */

@@ -4,6 +4,7 @@
  */
 // Queries on a built Delaunay3D, and validate().
 
+#include "cell_faces.h"
 #include "delaunay3d_conflict.h"
 
 #include <pcl_gamma/delaunay3d.h>
@@ -15,14 +16,7 @@
 namespace pcl_gamma
 {
 
-namespace
-{
-
-// For a positively oriented cell, the face opposite vertex k with its three
-// positions ordered so that the face normal points towards vertex k.
-constexpr int kFaceTowards[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
-
-} // namespace
+using detail::kFaceTowards;
 
 std::size_t
 Delaunay3D::numFiniteCells() const

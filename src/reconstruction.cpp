@@ -7,6 +7,7 @@
 
 #include "hull_check.h"
 #include "inflation.h"
+#include "surface_flips.h"
 
 #include <pcl_gamma/reconstruction.h>
 
@@ -91,6 +92,8 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
     }
     status.inflation_reached = grown.vertices_reached;
     if (grown.vertices_reached == dt.numVertices()) {
+      if (options.unfold)
+        status.unfold_flips = detail::flipToUnfold(dt, grown.solid).flips;
       ConstrictionOptions from_solid;
       if (options.progress)
         from_solid.progress = [&](const char* stage, double fraction) {

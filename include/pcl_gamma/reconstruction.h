@@ -37,6 +37,11 @@ struct ReconstructionOptions
    * this were off. On by default: it is the closest to the true surface on
    * every set measured (bench/RESULTS_FIDELITY.md). */
   bool inflate = true;
+  /** \brief After the inflation, flip edges of its boundary while that
+   * lowers the bending (the sum of 1 - cos of the dihedral angles); each
+   * flip adds or removes one Delaunay cell, so the mesh stays a Hamilton
+   * polyhedron (DESIGN §1.2b). */
+  bool unfold = true;
   /** \brief The selection rule of the constriction and the augmentation
    * (DESIGN §1.2, §1.2b); used when inflate is off or does not reach every
    * point. */
@@ -78,6 +83,7 @@ struct ReconstructionStatus
    * because inflate was off or the inflation did not reach every point). */
   bool inflated = false;
   std::size_t inflation_reached = 0; ///< points the inflation reached (when it ran)
+  std::size_t unfold_flips = 0;      ///< edges flipped after the inflation
   double seconds_delaunay = 0.0;
   double seconds_constriction = 0.0;
   double seconds_augmentation = 0.0; ///< 0 when nothing locked
