@@ -17,8 +17,15 @@ SHAPE:
   plate        a thin plate: the superellipsoid |x|^8 + |y|^8 + |z/0.05|^8 = 1
   spiky        a star: r = 0.6 + 0.9 (sum over the six axis directions of
                exp(-(angle to it / 0.15)^2)), six thin arms
-(plate and spiky were added after the methods were tuned on the others: they
-are held out, measured once.)
+  twist        a square bar, |x|^5 + |y|^5 = 0.3^5 in section with rounded
+               ends, height 2, twisted half a turn about z
+  gear         a flat wheel of eight teeth: radius 1 + 0.15 cos(8 phi),
+               height 0.5, superellipsoid ends
+  dimpled      a sphere with three deep dents: r = 1 - 0.45 (sum over three
+               directions of exp(-(angle to it / 0.35)^2))
+(plate and spiky were added after the methods were tuned on the others, and
+twist, gear and dimpled after the unfolding flips were: they are held out,
+measured once.)
 """
 import bisect
 import math
@@ -176,6 +183,48 @@ def spiky():
     return grid_surface(point, 400, 800)
 
 
+def superquadric(e):
+    """t -> sign(t) |t|^e: exponents below 1 make a superellipsoid boxy."""
+    return lambda t: math.copysign(abs(t) ** e, t)
+
+
+def twist():
+    f = superquadric(0.4)
+
+    def point(th, ph):
+        x, y, z = 0.3 * f(math.sin(th)) * f(math.cos(ph)), 0.3 * f(math.sin(th)) * f(
+            math.sin(ph)), f(math.cos(th))
+        a = 0.5 * math.pi * z
+        return (x * math.cos(a) - y * math.sin(a), x * math.sin(a) + y * math.cos(a), z)
+
+    return grid_surface(point, 600, 300)
+
+
+def gear():
+    f = superquadric(0.3)
+
+    def point(th, ph):
+        r = 1 + 0.15 * math.cos(8 * ph)
+        return (r * f(math.sin(th)) * math.cos(ph), r * f(math.sin(th)) * math.sin(ph),
+                0.25 * f(math.cos(th)))
+
+    return grid_surface(point, 300, 800)
+
+
+def dimpled():
+    dirs = [(1, 0, 0), (0, 1 / math.sqrt(2), 1 / math.sqrt(2)), (0, -0.6, -0.8)]
+
+    def point(th, ph):
+        d = (math.sin(th) * math.cos(ph), math.sin(th) * math.sin(ph), math.cos(th))
+        r = 1.0
+        for a in dirs:
+            c = max(-1.0, min(1.0, sum(x * y for x, y in zip(a, d))))
+            r -= 0.45 * math.exp(-(math.acos(c) / 0.35) ** 2)
+        return (r * d[0], r * d[1], r * d[2])
+
+    return grid_surface(point)
+
+
 def area(p, q, r):
     u = [q[i] - p[i] for i in range(3)]
     v = [r[i] - p[i] for i in range(3)]
@@ -190,7 +239,8 @@ def main():
         sys.exit(__doc__)
     shape, n, seed, outdir = args[0], int(float(args[1])), int(args[2]), args[3]
     verts, tris = {'candlestick': candlestick, 'dumbbell': dumbbell, 'bumpy': bumpy,
-                   'plate': plate, 'spiky': spiky}[shape]()
+                   'plate': plate, 'spiky': spiky, 'twist': twist, 'gear': gear,
+                   'dimpled': dimpled}[shape]()
     zs = [v[2] for v in verts]
     z0, z1 = min(zs), max(zs)
     weights = []
