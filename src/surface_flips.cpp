@@ -10,7 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <queue>
-#include <unordered_map>
+#include <algorithm>
 
 namespace pcl_gamma
 {
@@ -19,20 +19,19 @@ namespace detail
 namespace
 {
 
-/** A boundary triangle, oriented outwards, and where it is: face \a index of
- * the solid cell \a cell. */
-struct Triangle
+/** A boundary triangle: face \a index of the solid cell \a cell. */
+struct Face
 {
-  std::uint32_t v[3];
   std::uint32_t cell;
   int index;
 };
 
-/** A flip of edge (a, b) waiting, with the bending drop it had when queued. */
+/** A flip of edge (a, b) waiting, with the bending drop it had when queued;
+ * \a cell holds the edge (cells never change, only whether they are solid). */
 struct Candidate
 {
   double drop;
-  std::uint32_t a, b;
+  std::uint32_t a, b, cell;
   bool
   operator<(const Candidate& o) const // std::priority_queue pops the largest
   {
@@ -42,11 +41,17 @@ struct Candidate
   }
 };
 
-std::uint64_t
-edgeKey(std::uint32_t a, std::uint32_t b)
+/** The ring of cells around an edge, seen by a flip: its two boundary
+ * triangles, and the cell that is the whole solid or the whole open side
+ * (kNone when both sides have several). */
+struct EdgeRing
 {
-  return (std::uint64_t(a) << 32) | b;
-}
+  Face faces[2];
+  int transitions = 0;
+  std::uint32_t lone = Delaunay3D::kNone;
+};
+
+constexpr std::uint32_t kNone = Delaunay3D::kNone;
 
 class Unfolder
 {
@@ -58,70 +63,77 @@ public:
   FlipResult
   run()
   {
+    std::size_t triangles = 0;
     for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
       if (solid_[c])
         for (int i = 0; i < 4; ++i)
-          if (!solid_[dt_.neighbor(c, i)])
-            addTriangle(c, i);
-    for (const Triangle& t : triangles_)
-      for (int k = 0; k < 3; ++k)
-        offer(t.v[k], t.v[(k + 1) % 3]);
-    const std::size_t budget = options_.max_flips_per_triangle * triangles_.size();
+          if (!solid_[dt_.neighbor(c, i)]) {
+            ++triangles;
+            std::uint32_t v[3];
+            corners(Face{c, i}, v);
+            for (int k = 0; k < 3; ++k)
+              if (v[k] < v[(k + 1) % 3]) // each edge once: a->b with a < b is in one of its two
+                offer(v[k], v[(k + 1) % 3], c);
+          }
+    const std::size_t budget = options_.max_flips_per_triangle * triangles;
     while (!heap_.empty() && out_.flips < budget) {
       const Candidate e = heap_.top();
       heap_.pop();
-      const double drop = gain(e.a, e.b);
+      const double drop = gain(e.a, e.b, e.cell);
       if (!(drop > 0.0))
         continue;
       if (drop < e.drop) { // changed since it was queued: wait for its turn again
-        heap_.push(Candidate{drop, e.a, e.b});
+        heap_.push(Candidate{drop, e.a, e.b, e.cell});
         continue;
       }
-      flip(e.a, e.b);
+      flip(e.a, e.b, e.cell);
     }
     return out_;
   }
 
 private:
-  /** Face i of the solid cell c becomes a boundary triangle. */
+  /** The corners of boundary triangle f, ordered so that its normal points
+   * out of the solid. */
   void
-  addTriangle(std::uint32_t c, int i, std::uint32_t slot = kNoSlot)
+  corners(const Face& f, std::uint32_t v[3]) const
   {
-    const int* f = kFaceTowards[i];
-    Triangle t{{dt_.vertex(c, f[0]), dt_.vertex(c, f[2]), dt_.vertex(c, f[1])}, c, i};
-    if (slot == kNoSlot) {
-      slot = static_cast<std::uint32_t>(triangles_.size());
-      triangles_.push_back(t);
+    const int* k = kFaceTowards[f.index];
+    v[0] = dt_.vertex(f.cell, k[0]);
+    v[1] = dt_.vertex(f.cell, k[2]);
+    v[2] = dt_.vertex(f.cell, k[1]);
+  }
+
+  /** Walks the cells around edge (a, b) from \a cell, which holds it. */
+  EdgeRing
+  ring(std::uint32_t a, std::uint32_t b, std::uint32_t cell) const
+  {
+    EdgeRing r;
+    int solid_cells = 0, open_cells = 0;
+    std::uint32_t last_solid = kNone, last_open = kNone;
+    const int i = dt_.indexOf(cell, a), j = dt_.indexOf(cell, b);
+    int k = 0;
+    while (k == i || k == j)
+      ++k;
+    int l = 6 - i - j - k;
+    std::uint32_t cur = cell;
+    do {
+      (solid_[cur] ? solid_cells : open_cells) += 1;
+      (solid_[cur] ? last_solid : last_open) = cur;
+      // The face opposite k holds the edge and vertex(cur, l).
+      const std::uint32_t next = dt_.neighbor(cur, k);
+      const int m = dt_.mirrorIndex(cur, k);
+      if (solid_[cur] != solid_[next] && r.transitions++ < 2)
+        r.faces[r.transitions - 1] = solid_[cur] ? Face{cur, k} : Face{next, m};
+      k = dt_.indexOf(next, dt_.vertex(cur, l));
+      l = m;
+      cur = next;
     }
-    else
-      triangles_[slot] = t;
-    for (int k = 0; k < 3; ++k)
-      edges_[edgeKey(t.v[k], t.v[(k + 1) % 3])] = slot;
-  }
-
-  void
-  eraseTriangle(std::uint32_t slot)
-  {
-    const Triangle& t = triangles_[slot];
-    for (int k = 0; k < 3; ++k)
-      edges_.erase(edgeKey(t.v[k], t.v[(k + 1) % 3]));
-  }
-
-  /** The triangle holding the directed edge a->b (kNoSlot: none). */
-  std::uint32_t
-  triangleOf(std::uint32_t a, std::uint32_t b) const
-  {
-    const auto it = edges_.find(edgeKey(a, b));
-    return it == edges_.end() ? kNoSlot : it->second;
-  }
-
-  std::uint32_t
-  third(std::uint32_t slot, std::uint32_t a, std::uint32_t b) const
-  {
-    for (const std::uint32_t v : triangles_[slot].v)
-      if (v != a && v != b)
-        return v;
-    return kNoSlot;
+    while (cur != cell);
+    if (solid_cells == 1)
+      r.lone = last_solid;
+    else if (open_cells == 1 && !dt_.isInfinite(last_open))
+      r.lone = last_open;
+    return r;
   }
 
   /** The unit normal of triangle pqr, computed at unit scale (a power of
@@ -141,61 +153,27 @@ private:
       n[i] /= len; // a flat triangle gives NaN, and NaN never flips
   }
 
-  /** 1 - cos of the dihedral angle at edge x->y between a triangle with
-   * normal \a n holding x->y and the boundary triangle holding y->x. */
-  double
-  bendAcross(std::uint32_t x, std::uint32_t y, const double n[3]) const
+  /** The boundary triangle at edge xy (held by \a cell) other than the one
+   * whose third corner is \a apex. */
+  Face
+  across(std::uint32_t x, std::uint32_t y, std::uint32_t cell, std::uint32_t apex) const
   {
-    const std::uint32_t s = triangleOf(y, x);
+    const EdgeRing r = ring(x, y, cell);
+    std::uint32_t v[3];
+    corners(r.faces[0], v);
+    return (v[0] == apex || v[1] == apex || v[2] == apex) ? r.faces[1] : r.faces[0];
+  }
+
+  /** 1 - cos of the dihedral angle at edge xy between the triangle of
+   * normal \a n on one side and boundary triangle \a f on the other. */
+  double
+  bend(const Face& f, const double n[3]) const
+  {
+    std::uint32_t v[3];
+    corners(f, v);
     double m[3];
-    normal(triangles_[s].v[0], triangles_[s].v[1], triangles_[s].v[2], m);
+    normal(v[0], v[1], v[2], m);
     return 1.0 - (n[0] * m[0] + n[1] * m[1] + n[2] * m[2]);
-  }
-
-  /** Is the tetrahedron abcd the cell next to triangle \a slot, on its solid
-   * side (removal) or the other (addition)? The cell, or kNoSlot. */
-  std::uint32_t
-  flipCell(std::uint32_t slot, std::uint32_t d) const
-  {
-    const Triangle& t = triangles_[slot];
-    if (dt_.vertex(t.cell, t.index) == d)
-      return t.cell;
-    const std::uint32_t out = dt_.neighbor(t.cell, t.index);
-    if (!dt_.isInfinite(out) && dt_.vertex(out, dt_.mirrorIndex(t.cell, t.index)) == d)
-      return out;
-    return kNoSlot;
-  }
-
-  /** How much flipping edge ab lowers the bending; 0 when it may not flip. */
-  double
-  gain(std::uint32_t a, std::uint32_t b) const
-  {
-    const std::uint32_t t = triangleOf(a, b), s = triangleOf(b, a);
-    if (t == kNoSlot || s == kNoSlot)
-      return 0.0;
-    const std::uint32_t c = third(t, a, b), d = third(s, a, b);
-    // cd already an edge: the flip would glue two triangles along it.
-    if (c == d || triangleOf(c, d) != kNoSlot || triangleOf(d, c) != kNoSlot ||
-        flipCell(t, d) == kNoSlot)
-      return 0.0;
-    double nt[3], ns[3], n1[3], n2[3];
-    normal(a, b, c, nt);
-    normal(b, a, d, ns);
-    normal(a, d, c, n1);
-    normal(b, c, d, n2);
-    const double before = 1.0 - (nt[0] * ns[0] + nt[1] * ns[1] + nt[2] * ns[2]) +
-                          bendAcross(b, c, nt) + bendAcross(c, a, nt) + bendAcross(a, d, ns) +
-                          bendAcross(d, b, ns);
-    const double after = 1.0 - (n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2]) +
-                         bendAcross(b, c, n2) + bendAcross(c, a, n1) + bendAcross(a, d, n1) +
-                         bendAcross(d, b, n2);
-    const double drop = before - after;
-    // Rounding must not let a flip and its reverse both look like drops.
-    if (!(drop > 1e-9))
-      return 0.0;
-    if (drop > options_.longer_edge_gain || shorter(c, d, a, b))
-      return drop;
-    return 0.0;
   }
 
   /** Is cd shorter than ab? Both at one unit scale, so neither square
@@ -210,61 +188,109 @@ private:
     return u[0] * u[0] + u[1] * u[1] + u[2] * u[2] < v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
   }
 
-  void
-  offer(std::uint32_t a, std::uint32_t b)
+  /** The flip of edge ab (held by \a cell), when it may flip: the cell abcd
+   * it adds or removes, with c and d ordered so that abc and bad are the
+   * boundary triangles, oriented outwards. */
+  struct Flip
   {
-    if (a > b)
-      return; // one entry per undirected edge
-    const double drop = gain(a, b);
+    std::uint32_t cell = kNone, c = kNone, d = kNone;
+  };
+  Flip
+  flipOf(std::uint32_t a, std::uint32_t b, std::uint32_t cell) const
+  {
+    Flip f;
+    const EdgeRing r = ring(a, b, cell);
+    if (r.transitions != 2 || r.lone == kNone)
+      return f;
+    std::uint32_t u[3], w[3];
+    corners(r.faces[0], u);
+    corners(r.faces[1], w);
+    // The triangle holding a->b has c, the other (b->a) has d.
+    const bool first_ab = (u[0] == a && u[1] == b) || (u[1] == a && u[2] == b) ||
+                          (u[2] == a && u[0] == b);
+    const std::uint32_t* tab = first_ab ? u : w;
+    const std::uint32_t* tba = first_ab ? w : u;
+    for (int k = 0; k < 3; ++k) {
+      if (tab[k] != a && tab[k] != b)
+        f.c = tab[k];
+      if (tba[k] != a && tba[k] != b)
+        f.d = tba[k];
+    }
+    // cd on the boundary already: the flip would glue two triangles along it.
+    const EdgeRing cd = ring(f.c, f.d, r.lone);
+    if (cd.transitions != 0)
+      return Flip{};
+    f.cell = r.lone;
+    return f;
+  }
+
+  /** How much flipping edge ab lowers the bending; 0 when it may not flip. */
+  double
+  gain(std::uint32_t a, std::uint32_t b, std::uint32_t cell) const
+  {
+    const Flip f = flipOf(a, b, cell);
+    if (f.cell == kNone)
+      return 0.0;
+    const std::uint32_t c = f.c, d = f.d, q = f.cell;
+    double nt[3], ns[3], n1[3], n2[3];
+    normal(a, b, c, nt);
+    normal(b, a, d, ns);
+    normal(a, d, c, n1);
+    normal(b, c, d, n2);
+    // The triangles beyond the four outer edges stay as they are.
+    const Face bc = across(b, c, q, a), ca = across(c, a, q, b);
+    const Face ad = across(a, d, q, b), db = across(d, b, q, a);
+    const double before = 1.0 - (nt[0] * ns[0] + nt[1] * ns[1] + nt[2] * ns[2]) + bend(bc, nt) +
+                          bend(ca, nt) + bend(ad, ns) + bend(db, ns);
+    const double after = 1.0 - (n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2]) + bend(bc, n2) +
+                         bend(ca, n1) + bend(ad, n1) + bend(db, n2);
+    const double drop = before - after;
+    // Rounding must not let a flip and its reverse both look like drops.
+    if (!(drop > 1e-9))
+      return 0.0;
+    if (drop > options_.longer_edge_gain || shorter(c, d, a, b))
+      return drop;
+    return 0.0;
+  }
+
+  void
+  offer(std::uint32_t a, std::uint32_t b, std::uint32_t cell)
+  {
+    const double drop = gain(a, b, cell);
     if (drop > 0.0)
-      heap_.push(Candidate{drop, a, b});
+      heap_.push(Candidate{drop, std::min(a, b), std::max(a, b), cell});
   }
 
   /** Flips edge ab (gain() said it may): the cell abcd leaves or joins the
    * solid, and abc, bad give way to adc, bcd. */
   void
-  flip(std::uint32_t a, std::uint32_t b)
+  flip(std::uint32_t a, std::uint32_t b, std::uint32_t cell)
   {
-    const std::uint32_t t = triangleOf(a, b), s = triangleOf(b, a);
-    const std::uint32_t cell = flipCell(t, third(s, a, b));
-    eraseTriangle(t);
-    eraseTriangle(s);
-    const int ia = dt_.indexOf(cell, a), ib = dt_.indexOf(cell, b);
-    if (solid_[cell]) {
-      // Removed: its faces opposite a and b turn to their solid neighbours.
-      solid_[cell] = 0;
-      addTriangle(dt_.neighbor(cell, ia), dt_.mirrorIndex(cell, ia), t);
-      addTriangle(dt_.neighbor(cell, ib), dt_.mirrorIndex(cell, ib), s);
-    }
-    else {
-      solid_[cell] = 1;
-      addTriangle(cell, ia, t);
-      addTriangle(cell, ib, s);
+    const Flip f = flipOf(a, b, cell);
+    const std::uint32_t c = f.c, d = f.d, q = f.cell;
+    if (!solid_[q])
       ++out_.cells_added;
-    }
+    solid_[q] = solid_[q] ? 0 : 1;
     ++out_.flips;
-    // The five edges whose bending changed, and the four beyond them whose
-    // flips look at these triangles.
-    for (const std::uint32_t slot : {t, s})
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t x = triangles_[slot].v[k], y = triangles_[slot].v[(k + 1) % 3];
-        offer(x, y);
-        offer(y, x);
-        const std::uint32_t other = triangleOf(y, x);
-        for (int j = 0; j < 3; ++j) {
-          offer(triangles_[other].v[j], triangles_[other].v[(j + 1) % 3]);
-          offer(triangles_[other].v[(j + 1) % 3], triangles_[other].v[j]);
-        }
-      }
+    // The five edges whose bending changed, and the eight beyond them whose
+    // flips look at the new triangles.
+    // Each outer edge, and the corner of the new triangle at it (bcd, adc).
+    const std::uint32_t outer[4][3] = {{b, c, d}, {c, a, d}, {a, d, c}, {d, b, c}};
+    for (const auto& e : outer) {
+      offer(e[0], e[1], q);
+      const Face g = across(e[0], e[1], q, e[2]);
+      std::uint32_t v[3];
+      corners(g, v);
+      for (int k = 0; k < 3; ++k)
+        if (!((v[k] == e[0] || v[k] == e[1]) && (v[(k + 1) % 3] == e[0] || v[(k + 1) % 3] == e[1])))
+          offer(v[k], v[(k + 1) % 3], g.cell);
+    }
+    offer(c, d, q);
   }
-
-  static constexpr std::uint32_t kNoSlot = 0xffffffffu;
 
   const Delaunay3D& dt_;
   std::vector<char>& solid_;
   const FlipOptions& options_;
-  std::vector<Triangle> triangles_;
-  std::unordered_map<std::uint64_t, std::uint32_t> edges_; // directed edge -> triangle
   std::priority_queue<Candidate> heap_;
   FlipResult out_;
 };
