@@ -46,6 +46,8 @@ const char* const kUsage =
     "  --augment-step STEP   the step of c when retrying, in (0, 1] (default 0.1)\n"
     "  --no-inflate          carve from the convex hull only (the paper's method),\n"
     "                        without first growing the labelled inside\n"
+    "  --no-unfold           keep the inflation's surface as grown, without the\n"
+    "                        edge flips that lower its bending\n"
     "  --rule NAME           the order of removal: cap (largest circumsphere cap\n"
     "                        first, the default), gamma (the paper's gamma-indicator)\n"
     "                        or scaled_cap (the cap over the local point spacing)\n"
@@ -74,6 +76,7 @@ struct Options
   pcl_gamma::SelectionRule rule = pcl_gamma::SelectionRule::Cap;
   bool refine = true;
   bool inflate = true;
+  bool unfold = true;
 };
 
 int
@@ -139,6 +142,8 @@ parse(int argc, char** argv, Options& o)
       o.refine = false;
     else if (a == "--no-inflate")
       o.inflate = false;
+    else if (a == "--no-unfold")
+      o.unfold = false;
     else if (a == "--ascii")
       o.ply_ascii = true;
     else if (a == "--progress")
@@ -206,6 +211,7 @@ jsonStats(const Run& run, const pcl_gamma_samples::FileReconstruction& f, double
   field("missed_indices", list + "]");
   field("rule", text(pcl_gamma::selectionRuleName(run.rule)));
   field("inflated", s.inflated ? "true" : "false");
+  field("unfold_flips", std::to_string(s.unfold_flips));
   field("c_used", num(s.c_used));
   field("cells_removed_gamma", std::to_string(s.cells_removed_gamma));
   field("precision", text(pcl_gamma_samples::precisionName(run.precision)));
@@ -261,6 +267,7 @@ main(int argc, char** argv)
   options.rule = o.rule;
   options.refine = o.refine;
   options.inflate = o.inflate;
+  options.unfold = o.unfold;
   if (o.progress)
     options.progress = [](const std::string& stage, double fraction) {
       std::fprintf(stderr, "\r%s: %3.0f%%", stage.c_str(), 100.0 * fraction);
@@ -316,7 +323,9 @@ main(int argc, char** argv)
                 status.seconds_delaunay,
                 status.seconds_constriction);
     if (status.inflated)
-      std::printf("surface: the labelled inside, grown as a ball of tetrahedra\n");
+      std::printf("surface: the labelled inside, grown as a ball of tetrahedra; %zu edges "
+                  "flipped to unfold it\n",
+                  status.unfold_flips);
     else if (o.inflate && status.unique_points > 0)
       std::printf("surface: the inflation reached %zu of %zu points; carved from the convex "
                   "hull instead (--rule %s)\n",

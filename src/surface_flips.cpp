@@ -63,18 +63,28 @@ public:
   FlipResult
   run()
   {
+    // A flip adds or removes a cell with exactly two faces on the boundary
+    // (both holding the edge it flips): one pass over the cells finds every
+    // candidate without walking an edge ring.
     std::size_t triangles = 0;
-    for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
+    for (std::uint32_t c = 0; c < dt_.numCells(); ++c) {
+      if (dt_.isInfinite(c))
+        continue;
+      int faces[4], k = 0;
+      for (int i = 0; i < 4; ++i)
+        if (solid_[dt_.neighbor(c, i)] != solid_[c])
+          faces[k++] = i;
       if (solid_[c])
-        for (int i = 0; i < 4; ++i)
-          if (!solid_[dt_.neighbor(c, i)]) {
-            ++triangles;
-            std::uint32_t v[3];
-            corners(Face{c, i}, v);
-            for (int k = 0; k < 3; ++k)
-              if (v[k] < v[(k + 1) % 3]) // each edge once: a->b with a < b is in one of its two
-                offer(v[k], v[(k + 1) % 3], c);
-          }
+        triangles += std::size_t(k);
+      if (k != 2)
+        continue;
+      const int x = faces[0], y = faces[1]; // the edge is the other two vertices
+      int e[2], m = 0;
+      for (int i = 0; i < 4; ++i)
+        if (i != x && i != y)
+          e[m++] = i;
+      offer(dt_.vertex(c, e[0]), dt_.vertex(c, e[1]), c);
+    }
     const std::size_t budget = options_.max_flips_per_triangle * triangles;
     while (!heap_.empty() && out_.flips < budget) {
       const Candidate e = heap_.top();
@@ -136,19 +146,25 @@ private:
     return r;
   }
 
-  /** The unit normal of triangle pqr, computed at unit scale (a power of
-   * two, so its direction is exact up to rounding at any magnitude). */
+  /** The unit normal of triangle pqr. Where the cross product would over-
+   * or underflow it is taken at unit scale (a power of two: the same bits
+   * as unscaled wherever both are in range). */
   void
   normal(std::uint32_t p, std::uint32_t q, std::uint32_t r, double n[3]) const
   {
     const double *a = dt_.point(p), *b = dt_.point(q), *c = dt_.point(r);
     double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
     double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    unitScale({u, v});
-    n[0] = u[1] * v[2] - u[2] * v[1];
-    n[1] = u[2] * v[0] - u[0] * v[2];
-    n[2] = u[0] * v[1] - u[1] * v[0];
-    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    double len = 0.0;
+    for (int pass = 0; pass < 2; ++pass) {
+      n[0] = u[1] * v[2] - u[2] * v[1];
+      n[1] = u[2] * v[0] - u[0] * v[2];
+      n[2] = u[0] * v[1] - u[1] * v[0];
+      len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      if (len > 1e-140 && len < 1e140)
+        break;
+      unitScale({u, v});
+    }
     for (int i = 0; i < 3; ++i)
       n[i] /= len; // a flat triangle gives NaN, and NaN never flips
   }
