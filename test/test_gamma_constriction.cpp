@@ -429,6 +429,33 @@ TEST(GammaConstriction, InflationOnAndOff)
   EXPECT_GT(differ, 0u);
 }
 
+// The unfolding flips: on by default, counted in the status; off, none, and
+// a different mesh, both complete Hamilton polyhedra.
+TEST(GammaConstriction, UnfoldingOnAndOff)
+{
+  const Cloud::Ptr cloud = loadPcd("lamppost.pcd");
+  const std::vector<double> xyz = coordinates(*cloud);
+  const std::vector<std::uint32_t> all = firstOfGroup(xyz, allIndices(cloud->size()));
+  GC gc;
+  EXPECT_TRUE(gc.getUnfolding());
+  gc.setInputCloud(cloud);
+  pcl::PolygonMesh unfolded, grown;
+  gc.reconstruct(unfolded);
+  EXPECT_TRUE(gc.getStatus().inflated);
+  EXPECT_GT(gc.getStatus().unfold_flips, 0u);
+  checkComplete(gc, xyz, all, unfolded.polygons, "unfolded");
+  gc.setUnfolding(false);
+  EXPECT_FALSE(gc.getUnfolding());
+  gc.reconstruct(grown);
+  EXPECT_TRUE(gc.getStatus().inflated);
+  EXPECT_EQ(gc.getStatus().unfold_flips, 0u);
+  checkComplete(gc, xyz, all, grown.polygons, "as grown");
+  std::size_t differ = 0;
+  for (std::size_t t = 0; t < std::min(unfolded.polygons.size(), grown.polygons.size()); ++t)
+    differ += unfolded.polygons[t].vertices != grown.polygons[t].vertices;
+  EXPECT_GT(differ, 0u);
+}
+
 // --- bad input (DESIGN §4) ---------------------------------------------------
 
 /** Reconstructs and expects no mesh, \a code and a message. */

@@ -5,11 +5,13 @@
 // The inflation (DESIGN §1.2b, "label, carve as a set, repair" from the
 // inside): the cell labels against an exact inside test, the grown solid
 // through the independent Hamilton validator, its distance to the true
-// surface against the carving's, and the fall-back to the carving.
+// surface against the carving's, the unfolding flips after it, and the
+// fall-back to the carving.
 
 #include "cell_labels.h"
 #include "hamilton_validator.h"
 #include "inflation.h"
+#include "surface_flips.h"
 
 #include <pcl_gamma/constriction.h>
 #include <pcl_gamma/delaunay3d.h>
@@ -22,6 +24,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <random>
 #include <set>
@@ -294,6 +297,97 @@ TEST(Inflation, RepairsReachThePointsTheGrowthMissed)
   EXPECT_GT(full.pinches_closed, 0u);
   EXPECT_EQ(open.pinches_closed, 0u);
   EXPECT_LT(full.inside_left_out, open.inside_left_out);
+}
+
+/** The bending of a closed mesh, computed here from its triangles alone: the
+ * sum over its edges of 1 - cos of the dihedral angle. */
+double
+bending(const std::vector<double>& xyz, const std::vector<std::array<std::uint32_t, 3>>& triangles)
+{
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::array<double, 3>> normal_of_edge;
+  double sum = 0.0;
+  for (const auto& t : triangles) {
+    const double* p[3] = {&xyz[3 * t[0]], &xyz[3 * t[1]], &xyz[3 * t[2]]};
+    const double u[3] = {p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
+    const double v[3] = {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
+    std::array<double, 3> n = {
+        u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (double& x : n)
+      x /= len;
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+      const auto other = normal_of_edge.find({b, a});
+      if (other == normal_of_edge.end()) {
+        normal_of_edge[{a, b}] = n;
+        continue;
+      }
+      const std::array<double, 3>& m = other->second;
+      sum += 1.0 - (n[0] * m[0] + n[1] * m[1] + n[2] * m[2]);
+      normal_of_edge.erase(other);
+    }
+  }
+  EXPECT_TRUE(normal_of_edge.empty()) << normal_of_edge.size() << " edges in one triangle";
+  return sum;
+}
+
+// The unfolding flips on the grown solid of two real scans: some flip, each
+// one adds or removes a Delaunay cell, and the boundary is still a Hamilton
+// polyhedron, with a lower bending (measured by the test itself). Measured:
+// the bunny 38 flips (26 of them add a cell), the lamppost 500 (344).
+TEST(Unfolding, RealScansStayHamiltonWithLessBending)
+{
+  for (const char* name : {"bunny.pcd.xyz", "lamppost.pcd.xyz"}) {
+    const std::vector<double> xyz = bundled(name);
+    pcl_gamma::Delaunay3D dt;
+    ASSERT_TRUE(dt.build(xyz));
+    const pcl_gamma::detail::CellLabels labels = pcl_gamma::detail::labelCells(dt);
+    pcl_gamma::detail::Inflation grown = pcl_gamma::detail::inflate(dt, labels);
+    ASSERT_EQ(grown.vertices_reached, dt.numVertices()) << name;
+    const double before = bending(xyz, expectHamiltonFromSolid(dt, xyz, grown.solid).triangles);
+    std::vector<char> solid = grown.solid;
+    const pcl_gamma::detail::FlipResult f = pcl_gamma::detail::flipToUnfold(dt, solid);
+    EXPECT_GT(f.flips, 0u) << name;
+    EXPECT_GT(f.cells_added, 0u) << name;
+    EXPECT_LT(f.cells_added, f.flips) << name << ": some flips remove a cell";
+    std::size_t changed = 0;
+    for (std::uint32_t c = 0; c < dt.numCells(); ++c) {
+      changed += solid[c] != grown.solid[c];
+      if (dt.isInfinite(c)) {
+        EXPECT_FALSE(solid[c]) << name << ": infinite cell " << c << " in the solid";
+      }
+    }
+    EXPECT_LE(changed, f.flips) << name;
+    EXPECT_GT(changed, 0u) << name;
+    const double after = bending(xyz, expectHamiltonFromSolid(dt, xyz, solid).triangles);
+    EXPECT_LT(after, before) << name;
+  }
+}
+
+// On the dumbbells of NecksCloserThanTheCarving the unfolded surface is
+// closer to the true one than the grown solid's own boundary (measured: the
+// summed mean error 1.7 % lower, 0.01638 against 0.01665).
+TEST(Unfolding, CloserToTheTrueSurface)
+{
+  double total[2] = {0, 0};
+  for (const double radius : {0.1, 0.15, 0.2, 0.3})
+    for (const unsigned seed : {5u, 11u}) {
+      const Dumbbell shape{radius};
+      const std::vector<double> xyz = shape.sample(3000, seed);
+      for (int i = 0; i < 2; ++i) {
+        pcl_gamma::ReconstructionOptions o;
+        o.unfold = i == 0;
+        const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(xyz.data(), xyz.size() / 3, o);
+        ASSERT_TRUE(r.status.complete()) << r.status.message;
+        ASSERT_TRUE(r.status.inflated);
+        EXPECT_EQ(r.status.unfold_flips > 0, i == 0) << r.status.unfold_flips;
+        std::string why;
+        EXPECT_TRUE(pcl_gamma_test::isHamiltonPolyhedron(xyz, allVertices(3000), r.triangles, &why))
+            << why;
+        total[i] += meanError(shape, xyz, r.triangles);
+      }
+    }
+  EXPECT_LT(total[0], 0.99 * total[1]) << "unfolded " << total[0] << ", as grown " << total[1];
 }
 
 // Where the inflation cannot reach every point (a rotated 8^3 lattice: 511 of

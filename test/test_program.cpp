@@ -176,6 +176,21 @@ TEST(Program, InflationOnAndOff)
   EXPECT_NE(readAll(stats).find("\"complete\":true"), std::string::npos) << readAll(stats);
 }
 
+// The unfolding flips are counted in the stats; --no-unfold turns them off.
+TEST(Program, UnfoldingOnAndOff)
+{
+  const std::string stats = tmp("unfold.json");
+  ASSERT_EQ(run("--stats " + stats + " " + kData + "/lamppost.pcd " + tmp("u.ply")), 0);
+  const std::string on = readAll(stats);
+  const std::size_t at = on.find("\"unfold_flips\":");
+  ASSERT_NE(at, std::string::npos) << on;
+  EXPECT_GT(std::stoul(on.substr(at + 15)), 0u) << on;
+  ASSERT_EQ(run("--no-unfold --stats " + stats + " " + kData + "/lamppost.pcd " + tmp("u.ply")),
+            0);
+  EXPECT_NE(readAll(stats).find("\"unfold_flips\":0"), std::string::npos) << readAll(stats);
+  EXPECT_NE(readAll(stats).find("\"inflated\":true"), std::string::npos) << readAll(stats);
+}
+
 // A cloud on which the Delaunay carving locks: exit 0 with the augmentation
 // (the stats say which c), exit 2 and the lock on stderr without it.
 TEST(Program, AugmentationOnAndOff)

@@ -79,6 +79,7 @@ public:
     std::vector<index_t> inside;         ///< input cloud indices left inside
     double c_used = 0.0;                 ///< the smallest c the mesh needed (0: Delaunay only)
     bool inflated = false;               ///< the mesh is the inflation's (false: the carving's)
+    std::size_t unfold_flips = 0;        ///< edges flipped to unfold the inflation's surface
     std::size_t cells_removed_gamma = 0; ///< tetrahedra removed on the gamma(c) graph
     double seconds_delaunay = 0.0;
     double seconds_constriction = 0.0;
@@ -207,6 +208,23 @@ public:
     return inflate_;
   }
 
+  /** \brief After the inflation, flip surface edges while that lowers the
+   * bending (default on): each flip adds or removes one tetrahedron, so the
+   * mesh stays closed, genus 0 and through every point (DESIGN §1.2b);
+   * getStatus().unfold_flips counts them. */
+  void
+  setUnfolding(bool on)
+  {
+    unfold_ = on;
+  }
+
+  /** \brief Get whether the inflation's surface is unfolded. */
+  bool
+  getUnfolding() const
+  {
+    return unfold_;
+  }
+
   /** \brief After every point is on the surface, refine it (default on):
    * remove, each as one set, the groups of tetrahedra next to the surface
    * whose circumsphere is more than twice the local point spacing, where the
@@ -296,6 +314,7 @@ private:
   std::size_t spacing_neighbours_ = 10;
   bool refine_ = true;
   bool inflate_ = true;
+  bool unfold_ = true;
   ProgressCallback progress_;
   Status status_;
   std::vector<Tetrahedron> interior_;

@@ -66,6 +66,7 @@ pcl::GammaConstriction<PointInT>::performReconstruction(std::vector<pcl::Vertice
   options.rule = rule_;
   options.refine = refine_;
   options.inflate = inflate_;
+  options.unfold = unfold_;
   options.spacing_neighbours = spacing_neighbours_;
   options.progress = progress_;
   const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(xyz.data(), map.size(), options);
@@ -76,6 +77,7 @@ pcl::GammaConstriction<PointInT>::performReconstruction(std::vector<pcl::Vertice
   status_.duplicates_merged = r.status.duplicates_merged;
   status_.c_used = r.status.c_used;
   status_.inflated = r.status.inflated;
+  status_.unfold_flips = r.status.unfold_flips;
   status_.seconds_delaunay = r.status.seconds_delaunay;
   status_.seconds_constriction = r.status.seconds_constriction;
   status_.seconds_augmentation = r.status.seconds_augmentation;
