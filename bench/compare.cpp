@@ -3,12 +3,13 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 // pcl_gamma_bench compare POINTS.xyz TRUTH.off|.obj [--samples K]
-//                         [--rules inflate,gamma,cap,scaled_cap] [--refine] [--out-dir DIR]
-//                         [--no-afsr]
+//                         [--rules inflate,grown,gamma,cap,scaled_cap] [--refine]
+//                         [--out-dir DIR] [--no-afsr]
 //
 // The fidelity bench (issue 10): on the same points, in one process, runs
 // pcl_gamma::reconstruct() with the inflation (the library's default; cap
-// where it does not reach every point) and with each selection rule alone
+// where it does not reach every point), the same without its unfolding flips,
+// and with each selection rule alone
 // (inflation off), and (where the bench was
 // built with CGAL) CGAL's Advancing Front Surface Reconstruction with its
 // default parameters, and prints one JSON line per method: what the mesh is
@@ -55,7 +56,7 @@ fail(const std::string& message)
 
 const char* const kCompareUsage =
     "usage: pcl_gamma_bench compare POINTS.xyz TRUTH.off|TRUTH.obj [--samples K] "
-    "[--rules inflate,gamma,cap,scaled_cap] [--refine] [--out-dir DIR] [--no-afsr]";
+    "[--rules inflate,grown,gamma,cap,scaled_cap] [--refine] [--out-dir DIR] [--no-afsr]";
 
 /** \brief For each point the index of the first point with exactly the same
  * coordinates (itself for a distinct point). */
@@ -396,12 +397,14 @@ statusName(pcl_gamma::ReconstructionStatus::Code code)
   return "unknown";
 }
 
-/** One of our methods: the inflation (then cap where it falls short), or a
+/** One of our methods: the inflation (then cap where it falls short), with
+ * the unfolding flips ("inflate", the default) or without ("grown"), or a
  * selection rule's carving alone. */
 struct Method
 {
   std::string name;
   bool inflate;
+  bool unfold;
   pcl_gamma::SelectionRule rule;
 };
 
@@ -414,9 +417,10 @@ parseMethods(const std::string& list, std::vector<Method>& methods)
     const std::size_t comma = std::min(list.find(',', start), list.size());
     const std::string name = list.substr(start, comma - start);
     pcl_gamma::SelectionRule rule = pcl_gamma::SelectionRule::Cap;
-    if (name != "inflate" && !pcl_gamma::parseSelectionRule(name, rule))
+    const bool inflate = name == "inflate" || name == "grown";
+    if (!inflate && !pcl_gamma::parseSelectionRule(name, rule))
       return false;
-    methods.push_back(Method{name, name == "inflate", rule});
+    methods.push_back(Method{name, inflate, name == "inflate", rule});
     start = comma + 1;
   }
   return !methods.empty();
@@ -429,7 +433,7 @@ runCompare(int argc, char** argv)
 {
   Input in;
   std::vector<Method> methods;
-  parseMethods("inflate,gamma,cap,scaled_cap", methods);
+  parseMethods("inflate,grown,gamma,cap,scaled_cap", methods);
   bool afsr = true;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -451,7 +455,8 @@ runCompare(int argc, char** argv)
       else if (arg == "--rules") {
         if (!parseMethods(value, methods))
           return fail(
-              "--rules: expected a comma-separated list of inflate, gamma, cap, scaled_cap, got '" +
+              "--rules: expected a comma-separated list of inflate, grown, gamma, cap, scaled_cap, "
+              "got '" +
               value + "'");
       }
       else
@@ -517,6 +522,7 @@ runCompare(int argc, char** argv)
   for (const Method& method : methods) {
     pcl_gamma::ReconstructionOptions options;
     options.inflate = method.inflate;
+    options.unfold = method.unfold;
     options.rule = method.rule;
     options.refine = in.refine;
     const auto t0 = std::chrono::steady_clock::now();
@@ -534,6 +540,7 @@ runCompare(int argc, char** argv)
     const std::string extra =
         std::string(",\"rule\":\"") + pcl_gamma::selectionRuleName(method.rule) +
         "\",\"inflated\":" + (r.status.inflated ? "true" : "false") +
+        ",\"unfold_flips\":" + std::to_string(r.status.unfold_flips) +
         ",\"refine\":" + (in.refine ? "true" : "false") + ",\"status\":\"" +
         statusName(r.status.code) + "\",\"message\":" + jsonString(r.status.message) +
         ",\"inside\":" + std::to_string(r.status.inside.size()) +

@@ -84,7 +84,7 @@ const char* const kUsage =
     "      Reconstruct POINTS (continuation threshold T, default off) and print the\n"
     "      sampled Hausdorff and mean distances to the mesh TRUTH as one JSON line.\n"
     "  pcl_gamma_bench compare POINTS.xyz TRUTH.off|.obj [--samples K]\n"
-    "                  [--rules inflate,gamma,cap,scaled_cap] [--refine] [--out-dir DIR]\n"
+    "                  [--rules inflate,grown,gamma,cap,scaled_cap] [--refine] [--out-dir DIR]\n"
     "                  [--no-afsr]\n"
     "      The fidelity bench: reconstruct() with each rule and (with CGAL) the\n"
     "      advancing front on the same points; one JSON line per method: validity\n"

@@ -7,7 +7,8 @@
 #
 # 1. Generates candlestick, dumbbell and bumpy samples of 10^4 points
 #    (area-uniform and --uneven, seed 1), the held-out plate and spiky (10^4,
-#    area-uniform) and bumpy 10^5 (area-uniform) with bench/make_shapes.py.
+#    area-uniform), twist, gear and dimpled (10^4, both samplings) and bumpy
+#    10^5 (area-uniform) with bench/make_shapes.py.
 # 2. Runs `pcl_gamma_bench compare POINTS TRUTH --out-dir OUTDIR` on each and
 #    on the closed models of SHARED (default /work/shared/data) that exist:
 #    bunny.off, spot.obj, fandisk.off, cheburashka.off, elephant.off and the
@@ -53,10 +54,18 @@ for shape in candlestick dumbbell bumpy; do
     sets+=("$stem.xyz $stem.off")
   done
 done
-# Held out: shapes added after the methods were tuned on the others.
+# Held out: shapes added after the methods were tuned on the others (plate,
+# spiky), and after the unfolding flips were (twist, gear, dimpled, also
+# uneven).
 for shape in plate spiky; do
   stem=$("$python" "$here/make_shapes.py" "$shape" 10000 1 "$outdir") || exit 1
   sets+=("$stem.xyz $stem.off")
+done
+for shape in twist gear dimpled; do
+  for uneven in "" --uneven; do
+    stem=$("$python" "$here/make_shapes.py" "$shape" 10000 1 "$outdir" $uneven) || exit 1
+    sets+=("$stem.xyz $stem.off")
+  done
 done
 if [ "${BUMPY_100K:-1}" != 0 ]; then
   stem=$("$python" "$here/make_shapes.py" bumpy 100000 1 "$outdir") || exit 1
@@ -115,7 +124,8 @@ png_rule="the synthetic 10^4 area-uniform sets only (the shared models stay out 
 for p in "${pngs[@]}"; do
   case "$(basename "$p")" in
   *_uneven_*) ;;
-  candlestick_10000_* | dumbbell_10000_* | bumpy_10000_* | plate_10000_* | spiky_10000_*) keep+=("$p") ;;
+  candlestick_10000_* | dumbbell_10000_* | bumpy_10000_* | plate_10000_* | spiky_10000_* | \
+    twist_10000_* | gear_10000_* | dimpled_10000_*) keep+=("$p") ;;
   esac
 done
 mkdir -p "$here/fidelity"
@@ -146,7 +156,7 @@ meta = dict(started=e['FID_STARTED'], commit=e['FID_COMMIT'], cpu=e['FID_CPU'],
             cores=e['FID_CORES'], compare=int(e['FID_COMPARE']), render=int(e['FID_RENDER']),
             total=int(e['FID_TOTAL']), samples=e['FID_SAMPLES'], args=e['FID_ARGS'].strip(),
             pngs=e['FID_PNGS'])
-order = ['inflate', 'gamma', 'cap', 'scaled_cap', 'gamma+refine', 'cap+refine', 'scaled_cap+refine', 'afsr']
+order = ['inflate', 'grown', 'gamma', 'cap', 'scaled_cap', 'gamma+refine', 'cap+refine', 'scaled_cap+refine', 'afsr']
 sets = []
 for r in rows:
     if r['set'] not in sets:
@@ -158,6 +168,12 @@ notes = {'elephant': ' (genus 3: no genus-0 mesh such as a Hamilton polyhedron c
          'bunny': '', 'spot': '', 'fandisk': '', 'cheburashka': '',
          'plate_10000': ' (held out: added after the tuning)',
          'spiky_10000': ' (held out: added after the tuning)',
+         'twist_10000': ' (held out: added after the unfolding was tuned)',
+         'twist_10000_uneven': ' (held out: added after the unfolding was tuned)',
+         'gear_10000': ' (held out: added after the unfolding was tuned)',
+         'gear_10000_uneven': ' (held out: added after the unfolding was tuned)',
+         'dimpled_10000': ' (held out: added after the unfolding was tuned)',
+         'dimpled_10000_uneven': ' (held out: added after the unfolding was tuned)',
          'sphere': ' (held out: 162 points on one sphere, all co-spherical)'}
 
 def yn(b):
@@ -190,8 +206,9 @@ L.append('Produced by `bench/run_fidelity.sh build-bench/bench/pcl_gamma_bench O
 L.append('')
 L.append('Methods: `inflate` is `pcl_gamma::reconstruct()` with its default options: the '
          'Delaunay cells labelled inside/outside and the inside grown as a ball until every '
-         'point is on it, or, where that falls short ("(carved)" after "complete / '
-         'Hamilton"), the cap carving; `gamma`, `cap`, `scaled_cap` are the carving from the '
+         'point is on it, its surface then unfolded by edge flips that lower the bending, '
+         'or, where the growth falls short ("(carved)" after "complete / '
+         'Hamilton"), the cap carving; `grown` is the same without the unfolding flips; `gamma`, `cap`, `scaled_cap` are the carving from the '
          'hull alone (`inflate = false`) with that `SelectionRule` and otherwise default '
          'options (c = 0, the '
          'gamma(c) augmentation where the carving locks; "(c = -x)" after "complete / '
@@ -219,8 +236,10 @@ L.append('Each cell: mean mesh→truth ratio / mean truth→mesh ratio; below 1 
          '`ReconstructionOptions::refine` (`compare --refine`), the default after a carving '
          '(the columns without it have it off).')
 L.append('')
-summary = ['inflate', 'cap', 'cap+refine', 'gamma', 'gamma+refine', 'scaled_cap', 'scaled_cap+refine']
+summary = ['inflate', 'grown', 'cap', 'cap+refine', 'gamma', 'gamma+refine', 'scaled_cap', 'scaled_cap+refine']
 summary = [m for m in summary if any((s, m) in by for s in sets)]
+held_out = ('plate_10000', 'spiky_10000', 'sphere', 'twist_10000', 'twist_10000_uneven',
+            'gear_10000', 'gear_10000_uneven', 'dimpled_10000', 'dimpled_10000_uneven')
 L.append('| set | ' + ' | '.join(summary) + ' |')
 L.append('|---|' + '---:|' * len(summary))
 for s in sets:
@@ -232,7 +251,7 @@ for s in sets:
                                        ['mean_mesh_to_truth', 'mean_truth_to_mesh'])
                      if r and a else '-')
     name = s + (' (genus 3)' if s == 'elephant' else '') + (
-        ' (held out)' if s in ('plate_10000', 'spiky_10000', 'sphere') else '')
+        ' (held out)' if s in held_out else '')
     L.append('| %s | %s |' % (name, ' | '.join(cells)))
 L.append('')
 for s in sets:
@@ -253,7 +272,7 @@ for s in sets:
         ch = '%s / %s' % (yn(r['complete']), yn(r['hamilton']))
         if m != 'afsr' and r.get('status') == 'locked':
             ch += ' (locked, %d inside)' % r['inside']
-        if m == 'inflate' and not r.get('inflated', True):
+        if m in ('inflate', 'grown') and not r.get('inflated', True):
             ch += ' (carved)'
         if m != 'afsr' and r.get('c_used', 0) < 0:
             ch += ' (c = %g)' % r['c_used']
