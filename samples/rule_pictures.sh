@@ -2,7 +2,7 @@
 # The README's pictures of the methods: the same 4,000 points of a
 # candlestick (a wide base, a thin stem and a cup; bench/make_shapes.py,
 # seed 1) meshed by the paper's carving (gamma rule), by the cap carving and
-# by the default (the inflation), rendered by samples/render_ply.py.
+# by the default (the inflation, unfolded), rendered by samples/render_ply.py.
 # Usage: samples/rule_pictures.sh BUILD_DIR [OUT_DIR (default docs)]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"

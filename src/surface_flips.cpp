@@ -7,10 +7,10 @@
 #include "cell_faces.h"
 #include "face_sphere.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <queue>
-#include <algorithm>
 
 namespace pcl_gamma
 {
@@ -57,7 +57,9 @@ class Unfolder
 {
 public:
   Unfolder(const Delaunay3D& dt, std::vector<char>& solid, const FlipOptions& options)
-  : dt_(dt), solid_(solid), options_(options)
+  : dt_(dt)
+  , solid_(solid)
+  , options_(options)
   {}
 
   FlipResult
@@ -222,8 +224,8 @@ private:
     corners(r.faces[0], u);
     corners(r.faces[1], w);
     // The triangle holding a->b has c, the other (b->a) has d.
-    const bool first_ab = (u[0] == a && u[1] == b) || (u[1] == a && u[2] == b) ||
-                          (u[2] == a && u[0] == b);
+    const bool first_ab =
+        (u[0] == a && u[1] == b) || (u[1] == a && u[2] == b) || (u[2] == a && u[0] == b);
     const std::uint32_t* tab = first_ab ? u : w;
     const std::uint32_t* tba = first_ab ? w : u;
     for (int k = 0; k < 3; ++k) {

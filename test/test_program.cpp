@@ -185,8 +185,7 @@ TEST(Program, UnfoldingOnAndOff)
   const std::size_t at = on.find("\"unfold_flips\":");
   ASSERT_NE(at, std::string::npos) << on;
   EXPECT_GT(std::stoul(on.substr(at + 15)), 0u) << on;
-  ASSERT_EQ(run("--no-unfold --stats " + stats + " " + kData + "/lamppost.pcd " + tmp("u.ply")),
-            0);
+  ASSERT_EQ(run("--no-unfold --stats " + stats + " " + kData + "/lamppost.pcd " + tmp("u.ply")), 0);
   EXPECT_NE(readAll(stats).find("\"unfold_flips\":0"), std::string::npos) << readAll(stats);
   EXPECT_NE(readAll(stats).find("\"inflated\":true"), std::string::npos) << readAll(stats);
 }
