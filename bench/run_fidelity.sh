@@ -48,28 +48,27 @@ started=$(date -u '+%Y-%m-%d %H:%M UTC')
 
 # 1. Synthetic shapes with exact truth.
 sets=() # "POINTS TRUTH" pairs
+# add_shape SHAPE N [--uneven]: make the sample and its truth, add the pair.
+add_shape() {
+  local stem
+  stem=$("$python" "$here/make_shapes.py" "$1" "$2" 1 "$outdir" "${@:3}") || exit 1
+  sets+=("$stem.xyz $stem.off")
+}
 for shape in candlestick dumbbell bumpy; do
-  for uneven in "" --uneven; do
-    stem=$("$python" "$here/make_shapes.py" "$shape" 10000 1 "$outdir" $uneven) || exit 1
-    sets+=("$stem.xyz $stem.off")
-  done
+  add_shape "$shape" 10000
+  add_shape "$shape" 10000 --uneven
 done
 # Held out: shapes added after the methods were tuned on the others (plate,
 # spiky), and after the unfolding flips were (twist, gear, dimpled, also
 # uneven).
-for shape in plate spiky; do
-  stem=$("$python" "$here/make_shapes.py" "$shape" 10000 1 "$outdir") || exit 1
-  sets+=("$stem.xyz $stem.off")
-done
+add_shape plate 10000
+add_shape spiky 10000
 for shape in twist gear dimpled; do
-  for uneven in "" --uneven; do
-    stem=$("$python" "$here/make_shapes.py" "$shape" 10000 1 "$outdir" $uneven) || exit 1
-    sets+=("$stem.xyz $stem.off")
-  done
+  add_shape "$shape" 10000
+  add_shape "$shape" 10000 --uneven
 done
 if [ "${BUMPY_100K:-1}" != 0 ]; then
-  stem=$("$python" "$here/make_shapes.py" bumpy 100000 1 "$outdir") || exit 1
-  sets+=("$stem.xyz $stem.off")
+  add_shape bumpy 100000
 fi
 # The closed models of the shared data (elephant is genus 3).
 for model in bunny.off spot.obj fandisk.off cheburashka.off elephant.off sphere.off; do
