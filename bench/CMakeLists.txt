@@ -28,7 +28,7 @@ endif()
 # (test/hamilton_validator.cpp, which needs Boost.Multiprecision and the
 # library's private headers).
 add_executable(pcl_gamma_bench main.cpp reconstruct.cpp distance.cpp mesh_distance.cpp
-  compare.cpp ${PROJECT_SOURCE_DIR}/test/hamilton_validator.cpp)
+  compare.cpp sight_lines.cpp ${PROJECT_SOURCE_DIR}/test/hamilton_validator.cpp)
 target_include_directories(pcl_gamma_bench PRIVATE ${PROJECT_SOURCE_DIR}/test
   ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(pcl_gamma_bench PRIVATE pcl_gamma pcl_gamma_bench_cgal_peer Boost::headers)

@@ -24,4 +24,10 @@ runDistance(int argc, char** argv);
 int
 runCompare(int argc, char** argv);
 
+/** \brief `pcl_gamma_bench scan TRUTH.off|.obj VIEWS RAYS SEED OUT.xyz
+ * [--min-cos C]`: a synthetic range scan of TRUTH (sight_lines.h); writes
+ * the points to OUT.xyz and each one's viewpoint to OUT.xyz.vp. */
+int
+runScan(int argc, char** argv);
+
 } // namespace pcl_gamma_bench

@@ -4,7 +4,7 @@
  */
 // pcl_gamma_bench compare POINTS.xyz TRUTH.off|.obj [--samples K]
 //                         [--rules inflate,grown,gamma,cap,scaled_cap] [--refine]
-//                         [--out-dir DIR] [--no-afsr]
+//                         [--out-dir DIR] [--no-afsr] [--viewpoints FILE]
 //
 // The fidelity bench (issue 10): on the same points, in one process, runs
 // pcl_gamma::reconstruct() with the inflation (the library's default; cap
@@ -23,6 +23,7 @@
 #include "hamilton_validator.h" // test/: the suite's independent validator
 #include "measure.h"
 #include "mesh_distance.h"
+#include "sight_lines.h"
 
 #include <pcl_gamma/reconstruction.h>
 #include <pcl_gamma/selection_rule.h>
@@ -56,7 +57,8 @@ fail(const std::string& message)
 
 const char* const kCompareUsage =
     "usage: pcl_gamma_bench compare POINTS.xyz TRUTH.off|TRUTH.obj [--samples K] "
-    "[--rules inflate,grown,gamma,cap,scaled_cap] [--refine] [--out-dir DIR] [--no-afsr]";
+    "[--rules inflate,grown,gamma,cap,scaled_cap] [--refine] [--out-dir DIR] [--no-afsr] "
+    "[--viewpoints FILE]";
 
 /** \brief For each point the index of the first point with exactly the same
  * coordinates (itself for a distinct point). */
@@ -297,7 +299,20 @@ struct Input
   std::size_t samples = 200000;
   bool refine = false;
   std::string out_dir;
+  std::vector<double> viewpoints; // per point, or empty (issue 11's measurement)
 };
+
+/** \brief With viewpoints: the lines of sight and how many cross the mesh,
+ * as JSON fields (each preceded by a comma); else nothing. */
+std::string
+sightLines(const Input& in, const std::vector<Triangle>& triangles)
+{
+  if (in.viewpoints.empty())
+    return "";
+  const SightLines s = linesCrossed(in.xyz, in.viewpoints, triangles);
+  return ",\"lines_of_sight\":" + std::to_string(s.lines) +
+         ",\"lines_crossed\":" + std::to_string(s.crossed);
+}
 
 /** \brief Measures one method's mesh and prints its JSON line. \a extra:
  * method-specific fields, each preceded by a comma. */
@@ -372,7 +387,7 @@ report(const Input& in,
       jsonNumber(d.hausdorff_mesh_to_truth).c_str(),
       jsonNumber(d.hausdorff_truth_to_mesh).c_str(),
       largeFaces(in.xyz, triangles),
-      extra.c_str(),
+      (sightLines(in, triangles) + extra).c_str(),
       in.samples,
       jsonString(in.points_path).c_str(),
       jsonString(in.truth_path).c_str(),
@@ -441,7 +456,8 @@ runCompare(int argc, char** argv)
       in.refine = true;
     else if (arg == "--no-afsr")
       afsr = false;
-    else if (arg == "--samples" || arg == "--rules" || arg == "--out-dir") {
+    else if (arg == "--samples" || arg == "--rules" || arg == "--out-dir" ||
+             arg == "--viewpoints") {
       if (i + 1 >= argc)
         return fail(arg + " needs a value");
       const std::string value = argv[++i];
@@ -458,6 +474,11 @@ runCompare(int argc, char** argv)
               "--rules: expected a comma-separated list of inflate, grown, gamma, cap, scaled_cap, "
               "got '" +
               value + "'");
+      }
+      else if (arg == "--viewpoints") {
+        std::string error;
+        if (!pcl_gamma::readXyz(value, in.viewpoints, &error))
+          return fail(error);
       }
       else
         in.out_dir = value;
@@ -480,6 +501,8 @@ runCompare(int argc, char** argv)
   const std::size_t n = in.xyz.size() / 3;
   if (n >= std::size_t(UINT32_MAX))
     return fail("too many points");
+  if (!in.viewpoints.empty() && in.viewpoints.size() != in.xyz.size())
+    return fail("--viewpoints: one viewpoint per point expected");
   in.stem = stemOf(in.points_path);
   in.first = firstOfDuplicates(in.xyz);
   for (std::size_t i = 0; i < n; ++i)

@@ -85,12 +85,17 @@ const char* const kUsage =
     "      sampled Hausdorff and mean distances to the mesh TRUTH as one JSON line.\n"
     "  pcl_gamma_bench compare POINTS.xyz TRUTH.off|.obj [--samples K]\n"
     "                  [--rules inflate,grown,gamma,cap,scaled_cap] [--refine] [--out-dir DIR]\n"
-    "                  [--no-afsr]\n"
+    "                  [--no-afsr] [--viewpoints FILE]\n"
     "      The fidelity bench: reconstruct() with each rule and (with CGAL) the\n"
     "      advancing front on the same points; one JSON line per method: validity\n"
     "      (Hamilton validator, border/non-manifold edges, components, points\n"
     "      missed), distances to TRUTH, large faces, seconds. --out-dir: write\n"
-    "      DIR/<stem>_<method>.ply.\n";
+    "      DIR/<stem>_<method>.ply. --viewpoints FILE: per point its viewpoint\n"
+    "      (x y z lines); each mesh's lines of sight crossed are counted.\n"
+    "  pcl_gamma_bench scan TRUTH.off|.obj VIEWS RAYS SEED OUT.xyz [--min-cos C]\n"
+    "      A synthetic range scan: RAYS rays from each of VIEWS (1 or 6)\n"
+    "      viewpoints, first hits kept (those at |cos| >= C to the normal);\n"
+    "      OUT.xyz the points, OUT.xyz.vp their viewpoints.\n";
 
 int
 fail(const std::string& message)
@@ -547,6 +552,8 @@ main(int argc, char** argv)
       return pcl_gamma_bench::runDistance(argc, argv);
     if (command == "compare")
       return pcl_gamma_bench::runCompare(argc, argv);
+    if (command == "scan")
+      return pcl_gamma_bench::runScan(argc, argv);
     if (command == "--help" || command == "-h" || command == "help") {
       std::fputs(kUsage, stdout);
       return 0;
