@@ -231,8 +231,14 @@ private:
     return detail::linkIsOneCycle(
         dt_, v, start, [&](std::uint32_t c) { return out_.solid[c] != 0; });
   }
+  /** The cells around v, from \a start across the faces that hold v; with
+   * \a only_open, only those not in the solid, found through each other. */
   std::vector<std::uint32_t>
-  starOf(std::uint32_t v, std::uint32_t start, bool only_open = false) const;
+  starOf(std::uint32_t v, std::uint32_t start, bool only_open = false) const
+  {
+    return detail::starOf(
+        dt_, v, start, [&](std::uint32_t c) { return !only_open || !out_.solid[c]; });
+  }
   bool
   closePinch(std::uint32_t v, std::uint32_t start, std::vector<std::uint32_t>& set);
   std::pair<bool, bool>
@@ -258,32 +264,6 @@ private:
   bool outside_allowed_ = true; // may drain() add cells labelled outside?
   Inflation out_;
 };
-
-/** The cells around vertex v, from \a start (which holds v) across the
- * faces that hold v; with \a only_open, only those not in the solid, found
- * through each other. */
-std::vector<std::uint32_t>
-Inflator::starOf(std::uint32_t v, std::uint32_t start, bool only_open) const
-{
-  std::vector<std::uint32_t> star{start}, stack{start};
-  while (!stack.empty()) {
-    const std::uint32_t c = stack.back();
-    stack.pop_back();
-    const int iv = dt_.indexOf(c, v);
-    for (int j = 0; j < 4; ++j) {
-      if (j == iv)
-        continue;
-      const std::uint32_t n = dt_.neighbor(c, j);
-      if (only_open && out_.solid[n])
-        continue;
-      if (std::find(star.begin(), star.end(), n) == star.end()) {
-        star.push_back(n);
-        stack.push_back(n);
-      }
-    }
-  }
-  return star;
-}
 
 /** Is the edge (vertex(c,i), vertex(c,j)) on the boundary, before and after
  * the set on trial was made solid: are there solid and non-solid cells

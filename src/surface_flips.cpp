@@ -91,14 +91,15 @@ public:
     while (!heap_.empty() && out_.flips < budget) {
       const Candidate e = heap_.top();
       heap_.pop();
-      const double drop = gain(e.a, e.b, e.cell);
+      Flip f;
+      const double drop = gain(e.a, e.b, e.cell, f);
       if (!(drop > 0.0))
         continue;
       if (drop < e.drop) { // changed since it was queued: wait for its turn again
         heap_.push(Candidate{drop, e.a, e.b, e.cell});
         continue;
       }
-      flip(e.a, e.b, e.cell);
+      flip(e.a, e.b, f);
     }
     return out_;
   }
@@ -122,25 +123,16 @@ private:
     EdgeRing r;
     int solid_cells = 0, open_cells = 0;
     std::uint32_t last_solid = kNone, last_open = kNone;
-    const int i = dt_.indexOf(cell, a), j = dt_.indexOf(cell, b);
-    int k = 0;
-    while (k == i || k == j)
-      ++k;
-    int l = 6 - i - j - k;
-    std::uint32_t cur = cell;
-    do {
-      (solid_[cur] ? solid_cells : open_cells) += 1;
-      (solid_[cur] ? last_solid : last_open) = cur;
-      // The face opposite k holds the edge and vertex(cur, l).
-      const std::uint32_t next = dt_.neighbor(cur, k);
-      const int m = dt_.mirrorIndex(cur, k);
-      if (solid_[cur] != solid_[next] && r.transitions++ < 2)
-        r.faces[r.transitions - 1] = solid_[cur] ? Face{cur, k} : Face{next, m};
-      k = dt_.indexOf(next, dt_.vertex(cur, l));
-      l = m;
-      cur = next;
-    }
-    while (cur != cell);
+    dt_.anyFaceAroundEdge(
+        cell, dt_.indexOf(cell, a), dt_.indexOf(cell, b), [&](std::uint32_t cur, int k) {
+          (solid_[cur] ? solid_cells : open_cells) += 1;
+          (solid_[cur] ? last_solid : last_open) = cur;
+          const std::uint32_t next = dt_.neighbor(cur, k);
+          if (solid_[cur] != solid_[next] && r.transitions++ < 2)
+            r.faces[r.transitions - 1] =
+                solid_[cur] ? Face{cur, k} : Face{next, dt_.mirrorIndex(cur, k)};
+          return false;
+        });
     if (solid_cells == 1)
       r.lone = last_solid;
     else if (open_cells == 1 && !dt_.isInfinite(last_open))
@@ -242,11 +234,12 @@ private:
     return f;
   }
 
-  /** How much flipping edge ab lowers the bending; 0 when it may not flip. */
+  /** How much flipping edge ab lowers the bending; 0 when it may not flip.
+   * \a f: the flip, when it may. */
   double
-  gain(std::uint32_t a, std::uint32_t b, std::uint32_t cell) const
+  gain(std::uint32_t a, std::uint32_t b, std::uint32_t cell, Flip& f) const
   {
-    const Flip f = flipOf(a, b, cell);
+    f = flipOf(a, b, cell);
     if (f.cell == kNone)
       return 0.0;
     const std::uint32_t c = f.c, d = f.d, q = f.cell;
@@ -274,17 +267,17 @@ private:
   void
   offer(std::uint32_t a, std::uint32_t b, std::uint32_t cell)
   {
-    const double drop = gain(a, b, cell);
+    Flip f;
+    const double drop = gain(a, b, cell, f);
     if (drop > 0.0)
       heap_.push(Candidate{drop, std::min(a, b), std::max(a, b), cell});
   }
 
-  /** Flips edge ab (gain() said it may): the cell abcd leaves or joins the
-   * solid, and abc, bad give way to adc, bcd. */
+  /** Flips edge ab by \a f (gain() said it may): the cell abcd leaves or
+   * joins the solid, and abc, bad give way to adc, bcd. */
   void
-  flip(std::uint32_t a, std::uint32_t b, std::uint32_t cell)
+  flip(std::uint32_t a, std::uint32_t b, const Flip& f)
   {
-    const Flip f = flipOf(a, b, cell);
     const std::uint32_t c = f.c, d = f.d, q = f.cell;
     if (!solid_[q])
       ++out_.cells_added;

@@ -20,6 +20,31 @@ namespace pcl_gamma
 namespace detail
 {
 
+/** The cells around vertex v, from \a start (which holds v) across the faces
+ * that hold v, entering only cells for which \a follow(c) is true (\a start
+ * is always in). */
+template <class Follow>
+std::vector<std::uint32_t>
+starOf(const Delaunay3D& dt, std::uint32_t v, std::uint32_t start, Follow follow)
+{
+  std::vector<std::uint32_t> star{start}, stack{start};
+  while (!stack.empty()) {
+    const std::uint32_t c = stack.back();
+    stack.pop_back();
+    const int iv = dt.indexOf(c, v);
+    for (int j = 0; j < 4; ++j) {
+      if (j == iv)
+        continue;
+      const std::uint32_t n = dt.neighbor(c, j);
+      if (follow(n) && std::find(star.begin(), star.end(), n) == star.end()) {
+        star.push_back(n);
+        stack.push_back(n);
+      }
+    }
+  }
+  return star;
+}
+
 /** With the cells for which \a solid(c) is true as the solid: is the link of
  * vertex v on its boundary (in the star of v, found from the cell \a start
  * around v) one cycle? An empty link means v is not on the surface; a
@@ -28,18 +53,13 @@ template <class Solid>
 bool
 linkIsOneCycle(const Delaunay3D& dt, std::uint32_t v, std::uint32_t start, Solid solid)
 {
-  // The star of v: cells through faces that contain v.
-  std::vector<std::uint32_t> star{start};
   std::vector<std::pair<std::uint32_t, std::uint32_t>> link; // edges x-y
-  std::size_t visited = 0;
-  while (visited < star.size()) {
-    const std::uint32_t c = star[visited++];
+  for (const std::uint32_t c : starOf(dt, v, start, [](std::uint32_t) { return true; })) {
+    if (!solid(c))
+      continue;
     const int at = dt.indexOf(c, v);
-    for (int i = 0; i < 4; ++i) {
-      if (i == at)
-        continue;
-      const std::uint32_t n = dt.neighbor(c, i);
-      if (solid(c) && !solid(n)) {
+    for (int i = 0; i < 4; ++i)
+      if (i != at && !solid(dt.neighbor(c, i))) {
         // The face opposite i contains v: its other two vertices are a link edge.
         std::uint32_t e[2], k = 0;
         for (int j = 0; j < 4; ++j)
@@ -47,9 +67,6 @@ linkIsOneCycle(const Delaunay3D& dt, std::uint32_t v, std::uint32_t start, Solid
             e[k++] = dt.vertex(c, j);
         link.emplace_back(e[0], e[1]);
       }
-      if (std::find(star.begin(), star.end(), n) == star.end())
-        star.push_back(n);
-    }
   }
   if (link.size() < 3)
     return false;

@@ -404,4 +404,15 @@ isHamiltonPolyhedron(const std::vector<double>& xyz,
   return hasNoSelfIntersection(xyz, triangles, why);
 }
 
+std::vector<std::uint32_t>
+distinctPoints(const std::vector<double>& xyz)
+{
+  std::vector<std::uint32_t> out;
+  std::set<std::array<double, 3>> seen;
+  for (std::uint32_t i = 0; i < xyz.size() / 3; ++i)
+    if (seen.insert({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}).second)
+      out.push_back(i);
+  return out;
+}
+
 } // namespace pcl_gamma_test

@@ -34,6 +34,12 @@ isHamiltonPolyhedron(const std::vector<double>& xyz,
                      const std::vector<Triangle>& triangles,
                      std::string* why);
 
+/** The first index of each group of exactly equal points (x y z triples),
+ * ascending: the \a vertices of isHamiltonPolyhedron() for a mesh through
+ * every distinct point. */
+std::vector<std::uint32_t>
+distinctPoints(const std::vector<double>& xyz);
+
 /** Only the self-intersection part of isHamiltonPolyhedron(). */
 bool
 hasNoSelfIntersection(const std::vector<double>& xyz,

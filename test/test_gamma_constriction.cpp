@@ -404,6 +404,16 @@ TEST(GammaConstriction, NonFinitePointsSkipped)
   checkComplete(gc, xyz, vertices, mesh.polygons, "sphere with NaN");
 }
 
+/** Of the polygons both meshes have at the same position, how many differ. */
+std::size_t
+differingPolygons(const pcl::PolygonMesh& a, const pcl::PolygonMesh& b)
+{
+  std::size_t differ = 0;
+  for (std::size_t t = 0; t < std::min(a.polygons.size(), b.polygons.size()); ++t)
+    differ += a.polygons[t].vertices != b.polygons[t].vertices;
+  return differ;
+}
+
 // The inflation is on by default and the status says whether the mesh is
 // its; off, the carving makes a (different) complete mesh.
 TEST(GammaConstriction, InflationOnAndOff)
@@ -423,10 +433,7 @@ TEST(GammaConstriction, InflationOnAndOff)
   gc.reconstruct(carved);
   EXPECT_FALSE(gc.getStatus().inflated);
   checkComplete(gc, xyz, all, carved.polygons, "carved");
-  std::size_t differ = 0;
-  for (std::size_t t = 0; t < std::min(inflated.polygons.size(), carved.polygons.size()); ++t)
-    differ += inflated.polygons[t].vertices != carved.polygons[t].vertices;
-  EXPECT_GT(differ, 0u);
+  EXPECT_GT(differingPolygons(inflated, carved), 0u);
 }
 
 // The unfolding flips: on by default, counted in the status; off, none, and
@@ -450,10 +457,7 @@ TEST(GammaConstriction, UnfoldingOnAndOff)
   EXPECT_TRUE(gc.getStatus().inflated);
   EXPECT_EQ(gc.getStatus().unfold_flips, 0u);
   checkComplete(gc, xyz, all, grown.polygons, "as grown");
-  std::size_t differ = 0;
-  for (std::size_t t = 0; t < std::min(unfolded.polygons.size(), grown.polygons.size()); ++t)
-    differ += unfolded.polygons[t].vertices != grown.polygons[t].vertices;
-  EXPECT_GT(differ, 0u);
+  EXPECT_GT(differingPolygons(unfolded, grown), 0u);
 }
 
 // --- bad input (DESIGN §4) ---------------------------------------------------

@@ -27,7 +27,6 @@
 #include <map>
 #include <memory>
 #include <random>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -149,18 +148,6 @@ bundled(const std::string& name)
   return xyz;
 }
 
-/** The first point of each group of equal points. */
-std::vector<std::uint32_t>
-distinctVertices(const std::vector<double>& xyz)
-{
-  std::vector<std::uint32_t> vertices;
-  std::set<std::array<double, 3>> seen;
-  for (std::uint32_t i = 0; i < xyz.size() / 3; ++i)
-    if (seen.insert({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}).second)
-      vertices.push_back(i);
-  return vertices;
-}
-
 /** The constriction from \a solid (which changes nothing once every point is
  * on it), checked by the independent Hamilton validator. */
 pcl_gamma::ConstrictionResult
@@ -174,7 +161,8 @@ expectHamiltonFromSolid(const pcl_gamma::Delaunay3D& dt,
   EXPECT_TRUE(r.complete()) << r.message;
   EXPECT_EQ(r.removed_one_face + r.removed_two_face, 0u);
   std::string why;
-  EXPECT_TRUE(pcl_gamma_test::isHamiltonPolyhedron(xyz, distinctVertices(xyz), r.triangles, &why))
+  EXPECT_TRUE(pcl_gamma_test::isHamiltonPolyhedron(
+      xyz, pcl_gamma_test::distinctPoints(xyz), r.triangles, &why))
       << why;
   return r;
 }

@@ -19,7 +19,6 @@
 #include <cmath>
 #include <fstream>
 #include <random>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -197,17 +196,6 @@ bumpySphere(int n)
   return xyz;
 }
 
-std::vector<std::uint32_t>
-distinct(const std::vector<double>& xyz)
-{
-  std::vector<std::uint32_t> out;
-  std::set<std::array<double, 3>> seen;
-  for (std::uint32_t i = 0; i < xyz.size() / 3; ++i)
-    if (seen.insert({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}).second)
-      out.push_back(i);
-  return out;
-}
-
 double
 area(const std::vector<double>& xyz, const std::vector<std::array<std::uint32_t, 3>>& triangles)
 {
@@ -231,7 +219,7 @@ area(const std::vector<double>& xyz, const std::vector<std::array<std::uint32_t,
 void
 expectEveryRuleValid(const std::vector<double>& xyz, const std::string& name)
 {
-  const std::vector<std::uint32_t> vertices = distinct(xyz);
+  const std::vector<std::uint32_t> vertices = pcl_gamma_test::distinctPoints(xyz);
   for (const SelectionRule rule : kRules) {
     double plain_area = 0.0;
     for (const bool refine : {false, true}) {
@@ -342,7 +330,9 @@ TEST(SelectionRule, CapLocksAndTheAugmentationCarriesItOn)
   EXPECT_LT(r.status.c_used, 0.0);
   EXPECT_GT(r.status.cells_removed_gamma, 0u);
   std::string why;
-  EXPECT_TRUE(pcl_gamma_test::isHamiltonPolyhedron(xyz, distinct(xyz), r.triangles, &why)) << why;
+  EXPECT_TRUE(pcl_gamma_test::isHamiltonPolyhedron(
+      xyz, pcl_gamma_test::distinctPoints(xyz), r.triangles, &why))
+      << why;
 }
 
 } // namespace

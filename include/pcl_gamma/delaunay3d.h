@@ -190,13 +190,23 @@ public:
   bool
   anyCellAroundEdge(std::uint32_t c, int i, int j, Stop stop) const
   {
+    return anyFaceAroundEdge(c, i, j, [&](std::uint32_t cur, int) { return stop(cur); });
+  }
+
+  /** \brief The same walk, telling \a stop(cell, k) also the face of the cell
+   * it crosses next: the one opposite its vertex k, which holds the edge and
+   * is shared with the next cell around it. */
+  template <class Stop>
+  bool
+  anyFaceAroundEdge(std::uint32_t c, int i, int j, Stop stop) const
+  {
     int k = 0;
     while (k == i || k == j)
       ++k;
     int l = 6 - i - j - k; // the four positions are i, j, k, l
     std::uint32_t cur = c;
     do {
-      if (stop(cur))
+      if (stop(cur, k))
         return true;
       // Cross the face opposite k: it holds the edge and vertex(cur, l).
       const std::uint32_t next = neighbor(cur, k);
