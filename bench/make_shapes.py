@@ -157,9 +157,13 @@ def grid_surface(point, nu=300, nv=600):
     verts.append(point(math.pi, 0.0))
     return verts, stitch(rings, top, bottom, False)
 
+def superquadric(e):
+    """t -> sign(t) |t|^e: exponents below 1 make a superellipsoid boxy."""
+    return lambda t: math.copysign(abs(t) ** e, t)
+
+
 def plate():
-    def f(t):
-        return math.copysign(abs(t) ** 0.25, t)
+    f = superquadric(0.25)
 
     def point(th, ph):
         eta = math.pi / 2 - th
@@ -181,11 +185,6 @@ def spiky():
         return (r * d[0], r * d[1], r * d[2])
 
     return grid_surface(point, 400, 800)
-
-
-def superquadric(e):
-    """t -> sign(t) |t|^e: exponents below 1 make a superellipsoid boxy."""
-    return lambda t: math.copysign(abs(t) ** e, t)
 
 
 def twist():
