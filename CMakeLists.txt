@@ -56,6 +56,7 @@ add_library(pcl_gamma SHARED
   src/cell_labels.cpp
   src/inflation.cpp
   src/surface_flips.cpp
+  src/sight_lines.cpp
   src/simplex_meet.cpp
   src/uniform_grid.cpp
   src/surface.cpp

@@ -3,7 +3,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 // pcl_gamma_bench compare POINTS.xyz TRUTH.off|.obj [--samples K]
-//                         [--rules inflate,grown,gamma,cap,scaled_cap] [--refine]
+//                         [--rules inflate,grown,sight,gamma,cap,scaled_cap] [--refine]
 //                         [--out-dir DIR] [--no-afsr] [--viewpoints FILE]
 //
 // The fidelity bench (issue 10): on the same points, in one process, runs
@@ -57,7 +57,7 @@ fail(const std::string& message)
 
 const char* const kCompareUsage =
     "usage: pcl_gamma_bench compare POINTS.xyz TRUTH.off|TRUTH.obj [--samples K] "
-    "[--rules inflate,grown,gamma,cap,scaled_cap] [--refine] [--out-dir DIR] [--no-afsr] "
+    "[--rules inflate,grown,sight,gamma,cap,scaled_cap] [--refine] [--out-dir DIR] [--no-afsr] "
     "[--viewpoints FILE]";
 
 /** \brief For each point the index of the first point with exactly the same
@@ -413,7 +413,8 @@ statusName(pcl_gamma::ReconstructionStatus::Code code)
 }
 
 /** One of our methods: the inflation (then cap where it falls short), with
- * the unfolding flips ("inflate", the default) or without ("grown"), or a
+ * the unfolding flips ("inflate", the default) or without ("grown"), the
+ * default given the --viewpoints as lines of sight ("sight"), or a
  * selection rule's carving alone. */
 struct Method
 {
@@ -421,6 +422,7 @@ struct Method
   bool inflate;
   bool unfold;
   pcl_gamma::SelectionRule rule;
+  bool sight = false;
 };
 
 bool
@@ -432,10 +434,10 @@ parseMethods(const std::string& list, std::vector<Method>& methods)
     const std::size_t comma = std::min(list.find(',', start), list.size());
     const std::string name = list.substr(start, comma - start);
     pcl_gamma::SelectionRule rule = pcl_gamma::SelectionRule::Cap;
-    const bool inflate = name == "inflate" || name == "grown";
+    const bool inflate = name == "inflate" || name == "grown" || name == "sight";
     if (!inflate && !pcl_gamma::parseSelectionRule(name, rule))
       return false;
-    methods.push_back(Method{name, inflate, name == "inflate", rule});
+    methods.push_back(Method{name, inflate, name != "grown", rule, name == "sight"});
     start = comma + 1;
   }
   return !methods.empty();
@@ -471,7 +473,7 @@ runCompare(int argc, char** argv)
       else if (arg == "--rules") {
         if (!parseMethods(value, methods))
           return fail(
-              "--rules: expected a comma-separated list of inflate, grown, gamma, cap, scaled_cap, "
+              "--rules: expected a comma-separated list of inflate, grown, sight, gamma, cap, scaled_cap, "
               "got '" +
               value + "'");
       }
@@ -503,6 +505,9 @@ runCompare(int argc, char** argv)
     return fail("too many points");
   if (!in.viewpoints.empty() && in.viewpoints.size() != in.xyz.size())
     return fail("--viewpoints: one viewpoint per point expected");
+  for (const Method& m : methods)
+    if (m.sight && in.viewpoints.empty())
+      return fail("--rules sight needs --viewpoints");
   in.stem = stemOf(in.points_path);
   in.first = firstOfDuplicates(in.xyz);
   for (std::size_t i = 0; i < n; ++i)
@@ -548,6 +553,8 @@ runCompare(int argc, char** argv)
     options.unfold = method.unfold;
     options.rule = method.rule;
     options.refine = in.refine;
+    if (method.sight)
+      options.viewpoints = in.viewpoints;
     const auto t0 = std::chrono::steady_clock::now();
     const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(in.xyz.data(), n, options);
     const double seconds =

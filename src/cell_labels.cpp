@@ -105,7 +105,7 @@ private:
 } // namespace
 
 CellLabels
-labelCells(const Delaunay3D& dt)
+labelCells(const Delaunay3D& dt, const std::vector<char>* seen)
 {
   const std::size_t nc = dt.numCells(), np = dt.numPoints();
   // At unit scale (a power of two, exact): the labels do not change when the
@@ -219,6 +219,32 @@ labelCells(const Delaunay3D& dt)
     best[inside][c] = float(confidence);
     queue.push(Pending{float(confidence), c, std::uint8_t(inside)});
   };
+  auto settle = [&](std::uint32_t c, bool inside, float confidence) {
+    done[c] = 1;
+    out.inside[c] = inside;
+    out.confidence[c] = confidence;
+    for (int i = 0; i < 4; ++i) {
+      const std::uint32_t n = dt.neighbor(c, i);
+      if (!done[n])
+        offer(n, inside, meetingDepth(sphere[c], sphere[n]));
+    }
+    for (int i = 0; i < 4; ++i) {
+      const std::uint32_t p = dt.vertex(c, i);
+      if (p == Delaunay3D::kInfinite || on_hull[p] || pole1[p] == kNone || pole2[p] == kNone)
+        continue;
+      const std::uint32_t other = pole1[p] == c ? pole2[p] : pole2[p] == c ? pole1[p] : kNone;
+      if (other != kNone)
+        offer(other, !inside, -pole2_cos[p]);
+    }
+  };
+  if (seen)
+    for (std::uint32_t c = 0; c < nc; ++c)
+      if ((*seen)[c])
+        done[c] = 1; // before any offer, so none can take them
+  if (seen)
+    for (std::uint32_t c = 0; c < nc; ++c)
+      if ((*seen)[c])
+        settle(c, false, 1.0f);
   for (std::uint32_t c = 0; c < nc; ++c) {
     if (!dt.isInfinite(c))
       continue;
@@ -254,25 +280,7 @@ labelCells(const Delaunay3D& dt)
     const Pending e = queue.pop();
     if (done[e.cell])
       continue;
-    done[e.cell] = 1;
-    out.inside[e.cell] = e.inside;
-    out.confidence[e.cell] = e.confidence;
-    const Sphere& s = sphere[e.cell];
-    for (int i = 0; i < 4; ++i) {
-      const std::uint32_t n = dt.neighbor(e.cell, i);
-      if (!done[n])
-        offer(n, e.inside, meetingDepth(s, sphere[n]));
-    }
-    for (int i = 0; i < 4; ++i) {
-      const std::uint32_t p = dt.vertex(e.cell, i);
-      if (on_hull[p] || pole1[p] == kNone || pole2[p] == kNone)
-        continue;
-      const std::uint32_t other = pole1[p] == e.cell   ? pole2[p]
-                                  : pole2[p] == e.cell ? pole1[p]
-                                                       : kNone;
-      if (other != kNone)
-        offer(other, !e.inside, -pole2_cos[p]);
-    }
+    settle(e.cell, e.inside != 0, e.confidence);
   }
   return out;
 }

@@ -41,10 +41,12 @@ struct CellLabels
  * half-space). At each vertex p the two poles — the incident cell with the
  * farthest circumcentre (for a hull vertex: infinity along the outward
  * normal) and the farthest one on the other side of p — get opposite labels
- * with confidence -cos of the angle between them at p.
+ * with confidence -cos of the angle between them at p. Cells flagged in
+ * \a seen (seen through by a line of sight, sight_lines.h) are outside with
+ * confidence 1 before anything else, and the flood starts from them too.
  */
 CellLabels
-labelCells(const Delaunay3D& dt);
+labelCells(const Delaunay3D& dt, const std::vector<char>* seen = nullptr);
 
 } // namespace detail
 } // namespace pcl_gamma

@@ -222,6 +222,14 @@ private:
     return key;
   }
 
+  /** Seen through by a line of sight: removed before any other cell. */
+  bool
+  seen(std::uint32_t c) const
+  {
+    return options_.seen && (*options_.seen)[c];
+  }
+  static constexpr double kSeenKey = -std::numeric_limits<double>::infinity();
+
   /** DESIGN §1.3: may the present cell c, with hull faces \a mask, be
    * removed? */
   bool
@@ -334,7 +342,7 @@ Constrictor::push(std::uint32_t c)
     return;
   }
   if (k == 2 || (k == 1 && isRemovable(c, mask)))
-    heap_.push(HeapEntry{removalKey(c, mask), c, state_[c].stamp});
+    heap_.push(HeapEntry{seen(c) ? kSeenKey : removalKey(c, mask), c, state_[c].stamp});
 }
 
 void
@@ -452,7 +460,8 @@ Constrictor::drain(ConstrictionResult& result, bool& completed, std::size_t& ste
   const std::size_t nv = dt_.numVertices();
   while (!heap_.empty()) {
     const HeapEntry e = heap_.top();
-    if (completed && !refining_ && !(e.key < options_.continuation_threshold))
+    if (completed && !refining_ && !(e.key < options_.continuation_threshold) &&
+        !(e.key == kSeenKey && seen(e.cell)))
       break; // continuation: the heap is ordered, nothing below the threshold is left
     heap_.pop();
     if (state_[e.cell].removed || e.stamp != state_[e.cell].stamp)

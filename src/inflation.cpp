@@ -19,18 +19,26 @@ namespace
 
 constexpr std::uint32_t kInf = Delaunay3D::kInfinite;
 
-/** Smallest first: the cells labelled inside before the others, and among
- * each, the key. */
+/** The order of the growth: cells labelled inside, then outside, then those
+ * a line of sight went through. */
+enum Tier : std::uint8_t
+{
+  kInsideTier = 0,
+  kOutsideTier = 1,
+  kSeenTier = 2
+};
+
+/** Smallest first: by tier, and within each, the key. */
 struct Candidate
 {
-  std::uint8_t outside;
+  std::uint8_t tier;
   double key;
   std::uint32_t cell;
   bool
   operator<(const Candidate& o) const // std::priority_queue pops the largest
   {
-    if (outside != o.outside)
-      return outside > o.outside;
+    if (tier != o.tier)
+      return tier > o.tier;
     if (key != o.key)
       return key > o.key;
     return cell > o.cell;
@@ -73,8 +81,8 @@ public:
     // The cells labelled inside first, with the sets they leave out; only
     // then cells labelled outside to reach a vertex (one such cell added
     // early can split a left-out set's surroundings into two cones).
-    for (const bool outside : {false, true}) {
-      outside_allowed_ = outside;
+    for (const Tier tier : {kInsideTier, kOutsideTier}) {
+      tier_allowed_ = tier;
       drain();
       // Each filled set can make more cells addable one at a time, and
       // those new sets.
@@ -87,15 +95,22 @@ public:
       }
     }
     // Vertices still outside: let cells labelled outside fill dents near
-    // them too (two solid faces), in widening rings.
-    for (int round = 1; round <= options_.rescue_rings && !allReached() && !out_.cancelled;
-         ++round) {
-      markNearUnreached(round);
-      for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
-        if (near_[c] && !out_.solid[c] && !dt_.isInfinite(c))
-          offer(c);
-      drain();
-      ++out_.rescue_rounds;
+    // them too (two solid faces), in widening rings; then, if that was not
+    // enough, cells seen through as well (the status counts the lines of
+    // sight that cross the mesh).
+    for (const Tier tier : {kOutsideTier, kSeenTier}) {
+      tier_allowed_ = tier;
+      if (tier == kSeenTier && !options_.seen)
+        break;
+      for (int round = 1; round <= options_.rescue_rings && !allReached() && !out_.cancelled;
+           ++round) {
+        markNearUnreached(round);
+        for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
+          if (near_[c] && !out_.solid[c] && !dt_.isInfinite(c))
+            offer(c);
+        drain();
+        ++out_.rescue_rounds;
+      }
     }
     for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
       if (!dt_.isInfinite(c) && labels_.inside[c] && !out_.solid[c])
@@ -119,9 +134,17 @@ private:
     if (queued_[c])
       return; // its key never changes: one entry is enough
     queued_[c] = 1;
-    const bool outside = !labels_.inside[c];
-    heap_.push(
-        Candidate{std::uint8_t(outside), outside ? labels_.radius[c] : -labels_.radius[c], c});
+    const Tier tier = isSeen(c)               ? kSeenTier
+                      : !labels_.inside[c] ? kOutsideTier
+                                           : kInsideTier;
+    heap_.push(Candidate{
+        std::uint8_t(tier), tier != kInsideTier ? labels_.radius[c] : -labels_.radius[c], c});
+  }
+
+  bool
+  isSeen(std::uint32_t c) const
+  {
+    return options_.seen && (*options_.seen)[c];
   }
 
   void
@@ -129,8 +152,8 @@ private:
   {
     while (!heap_.empty() && !out_.cancelled) {
       const Candidate e = heap_.top();
-      if (e.outside && !outside_allowed_)
-        return; // the heap pops the cells labelled inside first: none is left
+      if (e.tier > tier_allowed_)
+        return; // the heap pops by tier: none of the allowed ones is left
       heap_.pop();
       queued_[e.cell] = 0;
       if (out_.solid[e.cell])
@@ -138,7 +161,7 @@ private:
       const int mask = solidFaces(e.cell);
       if (!addable(e.cell, mask))
         continue;
-      if (e.outside && __builtin_popcount(mask) != 1 && !near_[e.cell])
+      if (e.tier != kInsideTier && __builtin_popcount(mask) != 1 && !near_[e.cell])
         continue; // an outside cell only to reach a vertex, or near one
       add(e.cell);
     }
@@ -182,6 +205,7 @@ private:
       out_.cancelled = true;
     out_.solid[c] = 1;
     (labels_.inside[c] ? out_.added_inside : out_.added_outside) += 1;
+    out_.added_seen += isSeen(c) ? 1 : 0;
     for (int i = 0; i < 4; ++i) {
       const std::uint32_t v = dt_.vertex(c, i);
       if (!in_solid_[v]) {
@@ -261,7 +285,7 @@ private:
   std::vector<char> in_set_; // per cell: in the set on trial
   std::vector<char> queued_; // per cell: in the heap
   std::size_t added_ = 0;
-  bool outside_allowed_ = true; // may drain() add cells labelled outside?
+  Tier tier_allowed_ = kSeenTier; // the last tier drain() may add
   Inflation out_;
 };
 
@@ -364,8 +388,9 @@ Inflator::closePinch(std::uint32_t v, std::uint32_t start, std::vector<std::uint
     if (k == keep)
       continue;
     for (const std::uint32_t c : cones[k]) {
-      if (dt_.isInfinite(c))
-        return false; // two cones open to infinity: v would be buried on one side
+      if (dt_.isInfinite(c) || isSeen(c))
+        return false; // two cones open to infinity (v would be buried on one side), or a
+                      // line of sight through one
       set.push_back(c);
       out_.solid[c] = 1;
       in_set_[c] = 1;
@@ -427,7 +452,7 @@ Inflator::fillLeftOutSets()
   std::vector<char> grouped(nc, 0);
   std::vector<std::uint32_t> set, stack;
   for (std::uint32_t s = 0; s < nc; ++s) {
-    if (grouped[s] || out_.solid[s] || !labels_.inside[s] || dt_.isInfinite(s) ||
+    if (grouped[s] || out_.solid[s] || !labels_.inside[s] || dt_.isInfinite(s) || isSeen(s) ||
         solidFaces(s) == 0)
       continue;
     set.assign(1, s);
@@ -438,7 +463,7 @@ Inflator::fillLeftOutSets()
       stack.pop_back();
       for (int i = 0; i < 4; ++i) {
         const std::uint32_t n = dt_.neighbor(c, i);
-        if (grouped[n] || out_.solid[n] || !labels_.inside[n] || dt_.isInfinite(n))
+        if (grouped[n] || out_.solid[n] || !labels_.inside[n] || dt_.isInfinite(n) || isSeen(n))
           continue;
         grouped[n] = 1;
         set.push_back(n);

@@ -35,8 +35,9 @@ struct Inflation
   std::size_t inside_left_out = 0;  ///< cells labelled inside never added
   std::size_t sets_filled = 0;      ///< groups of left-out inside cells added at once
   std::size_t pinches_closed = 0;   ///< pinches closed by taking open cones into a set
-  int rescue_rounds = 0;
-  bool cancelled = false; ///< rings widened to reach the last vertices
+  std::size_t added_seen = 0;       ///< of those, cells seen through (added as a last resort)
+  int rescue_rounds = 0;            ///< rings widened to reach the last vertices
+  bool cancelled = false;
 };
 
 struct InflationOptions
@@ -51,6 +52,10 @@ struct InflationOptions
   /** Rings of cells around a vertex not yet reached in which cells labelled
    * outside may fill dents, widened one ring at a time up to this. */
   int rescue_rings = 4;
+  /** Per cell: seen through by a line of sight (sight_lines.h), or null.
+   * Such cells are added only where the rescue rings reach no vertex
+   * otherwise. */
+  const std::vector<char>* seen = nullptr;
   /** Called now and then with the fraction of vertices reached; false
    * cancels (Inflation::cancelled). */
   std::function<bool(double)> progress;

@@ -7,6 +7,7 @@
 
 #include "hull_check.h"
 #include "inflation.h"
+#include "sight_lines.h"
 #include "surface_flips.h"
 
 #include <pcl_gamma/reconstruction.h>
@@ -33,6 +34,24 @@ finish(Reconstruction& out, ConstrictionResult r)
   out.volume = r.volume;
 }
 
+/** The status's lines of sight that cross the finished mesh, counted on
+ * the triangles themselves (so also after the γ(c) augmentation). */
+void
+countCrossings(Reconstruction& out,
+               const Delaunay3D& dt,
+               const double* xyz,
+               const std::vector<detail::SightLine>& lines)
+{
+  if (lines.empty() || out.triangles.empty())
+    return;
+  std::vector<std::uint32_t> representative(dt.numPoints());
+  for (std::uint32_t v = 0; v < dt.numPoints(); ++v)
+    representative[v] = dt.representative(v);
+  for (const std::uint32_t k :
+       detail::linesCrossingMesh(xyz, out.triangles, lines, representative))
+    out.status.lines_crossing.push_back(lines[k].point);
+}
+
 } // namespace
 
 Reconstruction
@@ -55,6 +74,13 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
     return out;
   }
   status.c_used = 0.0;
+  std::vector<detail::SightLine> lines;
+  if (!options.viewpoints.empty() &&
+      !detail::sightLines(xyz, n, options.viewpoints, lines, status.message)) {
+    status.code = ReconstructionStatus::Code::BadInput;
+    return out;
+  }
+  status.lines_of_sight = lines.size();
 
   if (options.progress && !options.progress("delaunay", 0.0)) {
     status.code = ReconstructionStatus::Code::Cancelled;
@@ -73,15 +99,24 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
     return out;
   }
 
-  // The labelling, the inflation and the scaled rule's local spacing count
-  // as constriction time.
+  // The lines of sight, the labelling, the inflation and the scaled rule's
+  // local spacing count as constriction time.
   t0 = Clock::now();
+  std::shared_ptr<std::vector<char>> seen;
+  if (!lines.empty()) {
+    seen = std::make_shared<std::vector<char>>();
+    if (!detail::cellsSeenThrough(dt, lines, *seen, status.message)) {
+      status.code = ReconstructionStatus::Code::BadInput;
+      return out;
+    }
+  }
   if (options.inflate) {
     // DESIGN §1.2b: the labelled inside, grown as a ball. Its boundary is
     // checked whole before it is used; anything short of a Hamilton
     // polyhedron falls back to the carving.
-    const detail::CellLabels labels = detail::labelCells(dt);
+    const detail::CellLabels labels = detail::labelCells(dt, seen.get());
     detail::InflationOptions iopt;
+    iopt.seen = seen.get();
     if (options.progress)
       iopt.progress = [&](double fraction) { return options.progress("constriction", fraction); };
     detail::Inflation grown = detail::inflate(dt, labels, iopt);
@@ -92,9 +127,13 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
     }
     status.inflation_reached = grown.vertices_reached;
     if (grown.vertices_reached == dt.numVertices()) {
-      if (options.unfold)
-        status.unfold_flips = detail::flipToUnfold(dt, grown.solid).flips;
+      if (options.unfold) {
+        detail::FlipOptions fopt;
+        fopt.forbidden = seen.get();
+        status.unfold_flips = detail::flipToUnfold(dt, grown.solid, fopt).flips;
+      }
       ConstrictionOptions from_solid;
+      from_solid.seen = seen;
       if (options.progress)
         from_solid.progress = [&](const char* stage, double fraction) {
           return options.progress(stage, fraction);
@@ -110,6 +149,7 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
         status.seconds_constriction = std::chrono::duration<double>(Clock::now() - t0).count();
         status.inflated = true;
         finish(out, std::move(r));
+        countCrossings(out, dt, xyz, lines);
         return out;
       }
     }
@@ -120,6 +160,7 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
   copt.refine = options.refine;
   copt.spacing = copt.key.spacing(); // null unless scaled_cap: measured when needed
   copt.spacing_neighbours = options.spacing_neighbours;
+  copt.seen = seen;
   if (options.progress)
     copt.progress = [&](const char* stage, double fraction) {
       return options.progress(stage, fraction);
@@ -148,6 +189,7 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
     return out;
   }
   finish(out, std::move(r));
+  countCrossings(out, dt, xyz, lines);
   return out;
 }
 

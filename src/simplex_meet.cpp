@@ -125,6 +125,35 @@ vertexSharingMeetProperly(
            inClosedWedge2d(pp, pc, pd, pa) || inClosedWedge2d(pp, pc, pd, pb));
 }
 
+/** +1 for an even permutation of 0..3, -1 for an odd one. */
+int
+permutationSign(const int v[4])
+{
+  int inversions = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      inversions += v[i] > v[j];
+  return inversions % 2 ? -1 : 1;
+}
+
+/** Does the open segment (p, q) meet the closed segment [x, y] (2D)? */
+bool
+openSegmentMeetsSegment2d(const double* p, const double* q, const double* x, const double* y)
+{
+  const int d1 = orient2d(p, q, x), d2 = orient2d(p, q, y);
+  if (d1 == 0 && d2 == 0) { // one line: overlap of (p, q) with [x, y] along it
+    const int k = p[0] != q[0] ? 0 : 1;
+    const double lo = std::min(p[k], q[k]), hi = std::max(p[k], q[k]);
+    return std::max(x[k], y[k]) > lo && std::min(x[k], y[k]) < hi;
+  }
+  if (d1 == d2)
+    return false; // x and y strictly on one side of line pq
+  // Line pq meets [x, y]; the meeting point is inside (p, q) only when p and
+  // q lie strictly on opposite sides of line xy.
+  const int d3 = orient2d(x, y, p), d4 = orient2d(x, y, q);
+  return d3 != 0 && d4 != 0 && d3 != d4;
+}
+
 } // namespace
 
 bool
@@ -262,6 +291,94 @@ TrianglePlane::side(const double* x) const
   }
   const double tolerance = 1e-12 * size + 1e-300; // as in mayMeet()
   return value > tolerance ? 1 : value < -tolerance ? -1 : 0;
+}
+
+bool
+openSegmentMeetsTetrahedron(const double* p,
+                            const double* q,
+                            const double* const t[4],
+                            bool* holds_q)
+{
+  const int s = orient3d(t[0], t[1], t[2], t[3]);
+  if (holds_q)
+    *holds_q = false;
+  if (s == 0)
+    return false;
+  // a[i], b[i]: the signs of the barycentric coordinate i of p and of q
+  // (positive on the side of face i that holds vertex i).
+  int a[4], b[4];
+  for (int i = 0; i < 4; ++i) {
+    const double* u[4] = {t[0], t[1], t[2], t[3]};
+    u[i] = p;
+    a[i] = s * orient3d(u[0], u[1], u[2], u[3]);
+    u[i] = q;
+    b[i] = s * orient3d(u[0], u[1], u[2], u[3]);
+  }
+  if (holds_q)
+    *holds_q = b[0] >= 0 && b[1] >= 0 && b[2] >= 0 && b[3] >= 0;
+  // Along x(t) = p + t (q - p), t in (0, 1), coordinate i is affine in t:
+  // a face with p behind it and q in front bounds t from below, one with p
+  // in front and q behind bounds it from above.
+  int lower[4], upper[4], nl = 0, nu = 0;
+  for (int i = 0; i < 4; ++i) {
+    if (a[i] < 0 && b[i] < 0)
+      return false;
+    if (a[i] < 0) {
+      if (b[i] == 0)
+        return false; // the bound is t >= 1
+      lower[nl++] = i;
+    }
+    else if (b[i] < 0) {
+      if (a[i] == 0)
+        return false; // the bound is t <= 0
+      upper[nu++] = i;
+    }
+  }
+  // Every lower bound at most every upper bound. For faces i and j, lower
+  // bound i <= upper bound j is lambda_j(p) lambda_i(q) >= lambda_i(p)
+  // lambda_j(q), a 2x2 minor of barycentric coordinates, which equals
+  // -s sign(i j k l) orient3d(t_k, t_l, p, q) up to a positive factor (k, l
+  // the other two vertices).
+  for (int x = 0; x < nl; ++x)
+    for (int y = 0; y < nu; ++y) {
+      int v[4] = {lower[x], upper[y], 0, 0}, m = 2;
+      for (int k = 0; k < 4; ++k)
+        if (k != v[0] && k != v[1])
+          v[m++] = k;
+      const int minor = -s * permutationSign(v) * orient3d(t[v[2]], t[v[3]], p, q);
+      if (minor < 0)
+        return false;
+    }
+  return true;
+}
+
+bool
+openSegmentMeetsTriangle(
+    const double* p, const double* q, const double* a, const double* b, const double* c)
+{
+  const int o1 = orient3d(a, b, c, p), o2 = orient3d(a, b, c, q);
+  if (o1 != 0 || o2 != 0) {
+    // Only a strict crossing of the plane puts a point of the open segment in it.
+    if (o1 == 0 || o2 == 0 || o1 == o2)
+      return false;
+    const int e1 = orient3d(p, q, a, b), e2 = orient3d(p, q, b, c), e3 = orient3d(p, q, c, a);
+    const bool pos = e1 > 0 || e2 > 0 || e3 > 0, neg = e1 < 0 || e2 < 0 || e3 < 0;
+    return !(pos && neg);
+  }
+  // All in one plane: look at it along an axis that keeps the triangle a
+  // triangle. q is not in the triangle, so the open segment meets it only by
+  // meeting its boundary.
+  const Projection pr = projectionFor(a, b, c);
+  double pp[2], pq[2], corner[3][2];
+  pr.apply(p, pp);
+  pr.apply(q, pq);
+  pr.apply(a, corner[0]);
+  pr.apply(b, corner[1]);
+  pr.apply(c, corner[2]);
+  for (int k = 0; k < 3; ++k)
+    if (openSegmentMeetsSegment2d(pp, pq, corner[k], corner[(k + 1) % 3]))
+      return true;
+  return false;
 }
 
 } // namespace detail

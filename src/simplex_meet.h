@@ -22,6 +22,20 @@ bool
 segmentMeetsTriangle(
     const double* p, const double* q, const double* a, const double* b, const double* c);
 
+/** Does the open segment (p, q) meet the closed triangle abc, where q is not
+ * in the triangle? (A line of sight and a mesh triangle, sight_lines.h.) */
+bool
+openSegmentMeetsTriangle(
+    const double* p, const double* q, const double* a, const double* b, const double* c);
+
+/** Does the open segment (p, q) meet the closed tetrahedron t (not flat)?
+ * With \a holds_q, also: does the closed tetrahedron hold q? */
+bool
+openSegmentMeetsTetrahedron(const double* p,
+                            const double* q,
+                            const double* const t[4],
+                            bool* holds_q = nullptr);
+
 /** Is x in the closed tetrahedron abcd (abcd not co-planar)? */
 bool
 inClosedTetrahedron(

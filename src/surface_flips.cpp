@@ -230,6 +230,8 @@ private:
     const EdgeRing cd = ring(f.c, f.d, r.lone);
     if (cd.transitions != 0)
       return Flip{};
+    if (!solid_[r.lone] && options_.forbidden && (*options_.forbidden)[r.lone])
+      return Flip{};
     f.cell = r.lone;
     return f;
   }

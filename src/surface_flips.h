@@ -33,6 +33,9 @@ struct FlipOptions
   /** At most this many flips per boundary triangle (a guard: each flip
    * lowers the total bending, so the flips end anyway). */
   std::size_t max_flips_per_triangle = 8;
+  /** Per cell: never added by a flip (cells a line of sight went through,
+   * sight_lines.h), or null. Flips that remove such a cell are made as any. */
+  const std::vector<char>* forbidden = nullptr;
 };
 
 struct FlipResult

@@ -47,6 +47,11 @@ struct ConstrictionOptions
    * hull; it must be a ball of cells (inflate() makes one). The carving and
    * the refinement go on from its boundary. */
   std::shared_ptr<const std::vector<char>> initial_solid;
+  /** \brief Per cell: seen through by a line of sight (its closure meets
+   * the open segment from a point to its viewpoint). Such cells are removed
+   * first, whenever they are removable, under every rule, and also after
+   * every vertex is on the hull (two-face removals). Null: none. */
+  std::shared_ptr<const std::vector<char>> seen;
   /** \brief Bound on the set carving's work: sets tried times cells. */
   double carve_budget = 1e9;
 

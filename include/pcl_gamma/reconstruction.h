@@ -55,6 +55,14 @@ struct ReconstructionOptions
   bool refine = true;
   /** \brief See ConstrictionOptions::continuation_threshold (off by default). */
   double continuation_threshold = -std::numeric_limits<double>::infinity();
+  /** \brief Where each point was seen from, for range scans (x,y,z triples):
+   * empty (no lines of sight), one viewpoint for every point (3 values), or
+   * one per point (3 per point; a non-finite one: that point has none). The
+   * open segment from a point to its viewpoint is empty space: the cells it
+   * meets are kept out of the solid wherever every point can still be
+   * reached, and the status counts the lines of sight that still cross the
+   * mesh. Every viewpoint must lie outside the convex hull of the points. */
+  std::vector<double> viewpoints;
   /** \brief Called with the stage ("delaunay", "constriction") and the
    * fraction done; returning false cancels. */
   std::function<bool(const std::string& stage, double fraction)> progress;
@@ -84,6 +92,10 @@ struct ReconstructionStatus
   bool inflated = false;
   std::size_t inflation_reached = 0; ///< points the inflation reached (when it ran)
   std::size_t unfold_flips = 0;      ///< edges flipped after the inflation
+  std::size_t lines_of_sight = 0; ///< lines of sight used (points with a viewpoint)
+  /** Indices (into the given points) of the points whose line of sight
+   * crosses the mesh (meets a triangle not incident to the point). */
+  std::vector<std::uint32_t> lines_crossing;
   double seconds_delaunay = 0.0;
   double seconds_constriction = 0.0;
   double seconds_augmentation = 0.0; ///< 0 when nothing locked
