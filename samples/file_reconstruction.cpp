@@ -25,10 +25,19 @@ reconstructPoints(const PointSet& points, const pcl_gamma::ReconstructionOptions
     }
   }
   out.skipped_nonfinite = points.size() - map.size();
-  const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(finite.data(), map.size(), options);
+  pcl_gamma::ReconstructionOptions core = options;
+  if (options.viewpoints.size() == 3 * points.size()) {
+    core.viewpoints.clear();
+    for (const std::size_t i : map)
+      core.viewpoints.insert(
+          core.viewpoints.end(), &options.viewpoints[3 * i], &options.viewpoints[3 * i] + 3);
+  }
+  const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(finite.data(), map.size(), core);
   out.status = r.status;
   for (const std::uint32_t k : r.status.inside)
     out.inside.push_back(map[k]);
+  for (const std::uint32_t k : r.status.lines_crossing)
+    out.crossing.push_back(map[k]);
 
   std::vector<std::uint32_t> vertex(points.size(), UINT32_MAX);
   for (const auto& t : r.triangles)

@@ -56,7 +56,14 @@ const char* const kUsage =
     "                        then inward edge flips that lower the area)\n"
     "  --continue THRESHOLD  after completion, remove two-face cells with key below\n"
     "                        THRESHOLD (default: off)\n"
-    "  --ascii               write PLY as text instead of binary little-endian\n"
+  "  --viewpoint X,Y,Z     the scanner's position, for every point: the segment\n"
+    "                        from each point to it is empty space, and the mesh\n"
+    "                        keeps out of it wherever every point can still be\n"
+    "                        reached (it must lie outside the points' convex hull)\n"
+    "  --viewpoint sensor    the same, from the PCD file's VIEWPOINT line\n"
+    "  --no-viewpoints       ignore the file's vp_x, vp_y, vp_z fields (used by\n"
+    "                        default: one viewpoint per point)\n"
+  "  --ascii               write PLY as text instead of binary little-endian\n"
     "  --stats FILE.json     write the statistics as one JSON object\n"
     "  --progress            stage and percent on stderr (default when a terminal)\n"
     "  --quiet               no summary, no warnings (errors are still printed)\n"
@@ -77,7 +84,28 @@ struct Options
   bool refine = true;
   bool inflate = true;
   bool unfold = true;
+  bool use_viewpoints = true; ///< the file's vp_x, vp_y, vp_z fields
+  std::string viewpoint;      ///< "X,Y,Z", "sensor" or empty
 };
+
+/** "X,Y,Z" as three finite numbers. */
+bool
+parseTriple(const std::string& s, double v[3])
+{
+  std::size_t start = 0;
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t comma = k < 2 ? s.find(',', start) : s.size();
+    if (comma == std::string::npos)
+      return false;
+    const std::string part = s.substr(start, comma - start);
+    char* end = nullptr;
+    v[k] = std::strtod(part.c_str(), &end);
+    if (part.empty() || *end != '\0' || !std::isfinite(v[k]))
+      return false;
+    start = comma + 1;
+  }
+  return true;
+}
 
 int
 usageError(const std::string& message)
@@ -144,6 +172,15 @@ parse(int argc, char** argv, Options& o)
       o.inflate = false;
     else if (a == "--no-unfold")
       o.unfold = false;
+    else if (a == "--no-viewpoints")
+      o.use_viewpoints = false;
+    else if (a == "--viewpoint") {
+      const char* v = value();
+      double xyz[3];
+      if (!v || (std::string(v) != "sensor" && !parseTriple(v, xyz)))
+        return usageError("--viewpoint needs X,Y,Z (three finite numbers) or 'sensor'");
+      o.viewpoint = v;
+    }
     else if (a == "--ascii")
       o.ply_ascii = true;
     else if (a == "--progress")
@@ -212,6 +249,12 @@ jsonStats(const Run& run, const pcl_gamma_samples::FileReconstruction& f, double
   field("rule", text(pcl_gamma::selectionRuleName(run.rule)));
   field("inflated", s.inflated ? "true" : "false");
   field("unfold_flips", std::to_string(s.unfold_flips));
+  field("lines_of_sight", std::to_string(s.lines_of_sight));
+  field("lines_crossing", std::to_string(f.crossing.size()));
+  list = "[";
+  for (std::size_t i = 0; i < f.crossing.size() && i < cap; ++i)
+    list += (i ? "," : "") + std::to_string(f.crossing[i]);
+  field("lines_crossing_indices", list + "]");
   field("c_used", num(s.c_used));
   field("cells_removed_gamma", std::to_string(s.cells_removed_gamma));
   field("precision", text(pcl_gamma_samples::precisionName(run.precision)));
@@ -268,6 +311,21 @@ main(int argc, char** argv)
   options.refine = o.refine;
   options.inflate = o.inflate;
   options.unfold = o.unfold;
+  if (o.viewpoint == "sensor") {
+    if (!points.has_sensor_origin) {
+      std::fprintf(stderr,
+                   "pcl_gamma_reconstruct: --viewpoint sensor: %s has no VIEWPOINT line\n",
+                   o.input.c_str());
+      return 1;
+    }
+    options.viewpoints.assign(points.sensor_origin, points.sensor_origin + 3);
+  }
+  else if (!o.viewpoint.empty()) {
+    options.viewpoints.resize(3);
+    parseTriple(o.viewpoint, options.viewpoints.data());
+  }
+  else if (o.use_viewpoints)
+    options.viewpoints = points.viewpoints;
   if (o.progress)
     options.progress = [](const std::string& stage, double fraction) {
       std::fprintf(stderr, "\r%s: %3.0f%%", stage.c_str(), 100.0 * fraction);
@@ -332,6 +390,10 @@ main(int argc, char** argv)
                   status.inflation_reached,
                   status.unique_points,
                   pcl_gamma::selectionRuleName(o.rule));
+    if (status.lines_of_sight > 0)
+      std::printf("lines of sight: %zu, of which %zu cross the mesh\n",
+                  status.lines_of_sight,
+                  f.crossing.size());
     if (status.c_used < 0.0)
       std::printf("the Delaunay carving locked; %zu gamma(c) tetrahedra down to c = %.2f "
                   "carried it on (%.3f s)\n",

@@ -37,6 +37,14 @@ struct PointSet
 {
   std::vector<double> xyz;
   Precision precision = Precision::Float64;
+  /** Where each point was seen from (x,y,z triples, one per point), when
+   * the file has vp_x, vp_y and vp_z fields (pcl::PointWithViewpoint);
+   * empty otherwise. */
+  std::vector<double> viewpoints;
+  /** A PCD file's VIEWPOINT translation (PCL's sensor_origin_), when the
+   * header has a well-formed VIEWPOINT line. */
+  bool has_sensor_origin = false;
+  double sensor_origin[3] = {0.0, 0.0, 0.0};
 
   std::size_t
   size() const
@@ -52,12 +60,14 @@ bool
 readPoints(const std::string& path, PointSet& points, std::string& error);
 
 /** \brief PCD, versions 0.5 to 0.7: DATA ascii, binary or binary_compressed;
- * x, y and z fields of any PCD type (F 4/8, I and U 1/2/4/8). */
+ * x, y and z fields of any PCD type (F 4/8, I and U 1/2/4/8), and vp_x,
+ * vp_y, vp_z and the VIEWPOINT line when present. */
 bool
 parsePcd(const std::string& bytes, PointSet& points, std::string& error);
 
 /** \brief PLY: ascii, binary_little_endian or binary_big_endian; the x, y, z
- * properties of the "vertex" element, of any PLY scalar type. */
+ * (and, when all three are there, vp_x, vp_y, vp_z) properties of the
+ * "vertex" element, of any PLY scalar type. */
 bool
 parsePly(const std::string& bytes, PointSet& points, std::string& error);
 

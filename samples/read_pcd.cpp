@@ -5,7 +5,8 @@
 // PCD (PCL's Point Cloud Data format, versions 0.5-0.7), read here rather
 // than through pcl::PCDReader: PCL converts fields by type into a point type,
 // so a double field read into pcl::PointXYZ comes out as zeros, and its
-// reader can crash on a header it has rejected. Only x, y and z are kept.
+// reader can crash on a header it has rejected. Only x, y, z, the
+// viewpoint fields vp_x, vp_y, vp_z and the VIEWPOINT line are kept.
 
 #include "point_files.h"
 #include "scalars.h"
@@ -95,6 +96,8 @@ struct PcdHeader
   bool have_width = false, have_points = false;
   std::string data;      // ascii, binary or binary_compressed
   std::size_t start = 0; // first byte after the DATA line
+  bool have_viewpoint = false;
+  double viewpoint[3] = {0.0, 0.0, 0.0}; // the VIEWPOINT translation
 };
 
 bool
@@ -111,8 +114,19 @@ readHeader(const std::string& bytes, PcdHeader& h, std::string& error)
     std::vector<std::string> values;
     for (std::string v; in >> v;)
       values.push_back(v);
-    if (key == "VERSION" || key == "VIEWPOINT")
+    if (key == "VERSION")
       continue;
+    if (key == "VIEWPOINT") {
+      // tx ty tz qw qx qy qz; a malformed line is ignored, as PCL does.
+      double v[7];
+      bool ok = values.size() == 7;
+      for (std::size_t k = 0; ok && k < 7; ++k)
+        ok = parseScalar(values[k], Scalar::Float64, v[k]);
+      h.have_viewpoint = ok;
+      for (int k = 0; ok && k < 3; ++k)
+        h.viewpoint[k] = v[k];
+      continue;
+    }
     if (key == "FIELDS" || key == "COLUMNS") {
       h.fields.resize(values.size());
       for (std::size_t i = 0; i < values.size(); ++i)
@@ -210,11 +224,12 @@ findField(const PcdHeader& h, const char* name)
   return nullptr;
 }
 
+/** Reads the three fields \a xyz of every point into \a out (3 per point). */
 bool
 readAscii(const std::string& bytes,
           const PcdHeader& h,
           const PcdField* const xyz[3],
-          PointSet& points,
+          std::vector<double>& out,
           std::string& error)
 {
   std::size_t values = 0;
@@ -232,14 +247,14 @@ readAscii(const std::string& bytes,
   std::size_t pos = h.start;
   std::string line;
   std::vector<std::string> tokens;
-  while (points.size() < h.points && nextLine(bytes, pos, line)) {
+  while (out.size() / 3 < h.points && nextLine(bytes, pos, line)) {
     std::istringstream in(line);
     tokens.clear();
     for (std::string t; tokens.size() <= values && in >> t;)
       tokens.push_back(t);
     if (tokens.empty())
       continue;
-    const std::size_t i = points.size();
+    const std::size_t i = out.size() / 3;
     if (tokens.size() != values) {
       error = "point " + std::to_string(i) + " has " +
               (tokens.size() > values ? "more" : std::to_string(tokens.size())) + " values, " +
@@ -253,12 +268,12 @@ readAscii(const std::string& bytes,
                 std::string(1, xyz[k]->type) + std::to_string(xyz[k]->size) + " value";
         return false;
       }
-      points.xyz.push_back(v);
+      out.push_back(v);
     }
   }
-  if (points.size() != h.points) {
+  if (out.size() / 3 != h.points) {
     error = "the header says " + std::to_string(h.points) + " points, the data has " +
-            std::to_string(points.size());
+            std::to_string(out.size() / 3);
     return false;
   }
   return true;
@@ -275,7 +290,7 @@ bool
 readBinary(const std::string& bytes,
            const PcdHeader& h,
            const PcdField* const xyz[3],
-           PointSet& points,
+           std::vector<double>& out,
            std::string& error)
 {
   const std::size_t stride = pointBytes(h), available = bytes.size() - h.start;
@@ -285,10 +300,10 @@ readBinary(const std::string& bytes,
     return false;
   }
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data()) + h.start;
-  points.xyz.resize(3 * h.points);
+  out.resize(3 * h.points);
   for (std::size_t i = 0; i < h.points; ++i)
     for (int k = 0; k < 3; ++k)
-      points.xyz[3 * i + k] =
+      out[3 * i + k] =
           decodeScalar(data + i * stride + xyz[k]->offset, xyz[k]->scalar, false);
   return true;
 }
@@ -299,7 +314,7 @@ bool
 readCompressed(const std::string& bytes,
                const PcdHeader& h,
                const PcdField* const xyz[3],
-               PointSet& points,
+               std::vector<double>& out,
                std::string& error)
 {
   const std::size_t available = bytes.size() - h.start;
@@ -325,11 +340,11 @@ readCompressed(const std::string& bytes,
     error = "binary_compressed data does not decompress";
     return false;
   }
-  points.xyz.resize(3 * h.points);
+  out.resize(3 * h.points);
   for (int k = 0; k < 3; ++k) {
     const unsigned char* column = data.data() + h.points * xyz[k]->offset;
     for (std::size_t i = 0; i < h.points; ++i)
-      points.xyz[3 * i + k] = decodeScalar(column + i * xyz[k]->size, xyz[k]->scalar, false);
+      out[3 * i + k] = decodeScalar(column + i * xyz[k]->size, xyz[k]->scalar, false);
   }
   return true;
 }
@@ -356,11 +371,20 @@ parsePcd(const std::string& bytes, PointSet& points, std::string& error)
   for (const PcdField* f : xyz)
     if (precisionOf(f->scalar) == Precision::Float64)
       points.precision = Precision::Float64;
-  if (h.data == "ascii")
-    return readAscii(bytes, h, xyz, points, error);
-  if (h.data == "binary")
-    return readBinary(bytes, h, xyz, points, error);
-  return readCompressed(bytes, h, xyz, points, error);
+  points.has_sensor_origin = h.have_viewpoint;
+  for (int k = 0; k < 3; ++k)
+    points.sensor_origin[k] = h.viewpoint[k];
+  auto read = [&](const PcdField* const fields[3], std::vector<double>& out) {
+    if (h.data == "ascii")
+      return readAscii(bytes, h, fields, out, error);
+    if (h.data == "binary")
+      return readBinary(bytes, h, fields, out, error);
+    return readCompressed(bytes, h, fields, out, error);
+  };
+  if (!read(xyz, points.xyz))
+    return false;
+  const PcdField* const vp[3] = {findField(h, "vp_x"), findField(h, "vp_y"), findField(h, "vp_z")};
+  return !(vp[0] && vp[1] && vp[2]) || read(vp, points.viewpoints);
 }
 
 } // namespace pcl_gamma_samples

@@ -213,13 +213,17 @@ parsePly(const std::string& bytes, PointSet& points, std::string& error)
     return false;
   PlyValues values(bytes, h);
   for (const PlyElement& e : h.elements) {
-    int xyz[3] = {-1, -1, -1};
+    int xyz[3] = {-1, -1, -1}, vp[3] = {-1, -1, -1};
     const bool vertex = e.name == "vertex";
     if (vertex) {
       for (std::size_t p = 0; p < e.properties.size(); ++p)
-        for (int k = 0; k < 3; ++k)
-          if (!e.properties[p].list && e.properties[p].name == std::string(1, char('x' + k)))
+        for (int k = 0; k < 3; ++k) {
+          const std::string axis(1, char('x' + k));
+          if (!e.properties[p].list && e.properties[p].name == axis)
             xyz[k] = static_cast<int>(p);
+          if (!e.properties[p].list && e.properties[p].name == "vp_" + axis)
+            vp[k] = static_cast<int>(p);
+        }
       if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0) {
         error = "the vertex element has no x, y and z properties";
         return false;
@@ -232,8 +236,9 @@ parsePly(const std::string& bytes, PointSet& points, std::string& error)
     // An element without properties takes no bytes: nothing to skip.
     if (e.properties.empty())
       continue;
+    const bool with_vp = vertex && vp[0] >= 0 && vp[1] >= 0 && vp[2] >= 0;
     for (std::size_t i = 0; i < e.count; ++i) {
-      double p[3] = {0.0, 0.0, 0.0};
+      double p[3] = {0.0, 0.0, 0.0}, v[3] = {0.0, 0.0, 0.0};
       for (std::size_t k = 0; k < e.properties.size(); ++k) {
         const PlyProperty& prop = e.properties[k];
         double value = 0.0, count = 1.0;
@@ -245,12 +250,17 @@ parsePly(const std::string& bytes, PointSet& points, std::string& error)
                   "' is missing or malformed";
           return false;
         }
-        for (int c = 0; c < 3; ++c)
+        for (int c = 0; c < 3; ++c) {
           if (xyz[c] == static_cast<int>(k))
             p[c] = value;
+          if (vp[c] == static_cast<int>(k))
+            v[c] = value;
+        }
       }
       if (vertex)
         points.xyz.insert(points.xyz.end(), p, p + 3);
+      if (with_vp)
+        points.viewpoints.insert(points.viewpoints.end(), v, v + 3);
     }
     if (vertex)
       return true;

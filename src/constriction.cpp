@@ -278,6 +278,10 @@ private:
   drain(ConstrictionResult& result, bool& completed, std::size_t& steps);
   void
   carveLabelledSets();
+  void
+  carveSeenSets();
+  void
+  carveGroups(const std::vector<char>& outside, const std::vector<double>& rank);
   bool
   removableAsSet(std::vector<std::uint32_t>& set, std::vector<char>& in_set) const;
   bool
@@ -433,6 +437,16 @@ Constrictor::run()
   bool completed = hull_vertices_ == dt_.numVertices();
   if (!drain(result, completed, steps))
     return result;
+  // Issue 11: cells seen through that one-cell steps could not remove go
+  // as sets, and then any that became removable one at a time.
+  if (completed && options_.seen) {
+    carveSeenSets();
+    for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
+      if (!state_[c].removed && seen(c) && hullFaces(c))
+        push(c);
+    if (!drain(result, completed, steps))
+      return result;
+  }
   // DESIGN §1.2b: once every vertex is on the hull, two-face removals that
   // lower the area, the largest drop first; every vertex stays on the hull.
   if (completed && options_.refine) {
@@ -598,6 +612,30 @@ Constrictor::carveLabelledSets()
     ratio[c] = local > 0.0 ? circumradius(c) / local : 0.0;
     outside[c] = ratio[c] > options_.outside_ratio;
   }
+  carveGroups(outside, ratio);
+}
+
+/** Issue 11: the cells seen through that are still in the solid, each
+ * connected group as one move, where the result stays a Hamilton
+ * polyhedron (a group that would leave a vertex off the surface gives up
+ * that vertex's cells). */
+void
+Constrictor::carveSeenSets()
+{
+  const std::uint32_t nc = static_cast<std::uint32_t>(dt_.numCells());
+  std::vector<char> outside(nc, 0);
+  for (std::uint32_t c = 0; c < nc; ++c)
+    outside[c] = !state_[c].removed && seen(c);
+  carveGroups(outside, std::vector<double>(nc, 0.0));
+}
+
+/** The connected groups (through faces) of the cells flagged \a outside that
+ * touch the surface, each removed at once where the result stays a Hamilton
+ * polyhedron, the groups with the largest \a rank first. */
+void
+Constrictor::carveGroups(const std::vector<char>& outside, const std::vector<double>& ratio)
+{
+  const std::uint32_t nc = static_cast<std::uint32_t>(dt_.numCells());
   // Groups that touch the surface, found by a flood through faces.
   std::vector<char> grouped(nc, 0), in_set(nc, 0);
   std::vector<std::pair<double, std::vector<std::uint32_t>>> groups;

@@ -137,8 +137,10 @@ private:
     const Tier tier = isSeen(c)               ? kSeenTier
                       : !labels_.inside[c] ? kOutsideTier
                                            : kInsideTier;
-    heap_.push(Candidate{
-        std::uint8_t(tier), tier != kInsideTier ? labels_.radius[c] : -labels_.radius[c], c});
+    double key = tier != kInsideTier ? labels_.radius[c] : -labels_.radius[c];
+    if (tier == kSeenTier && options_.lines_per_cell)
+      key = double((*options_.lines_per_cell)[c]);
+    heap_.push(Candidate{std::uint8_t(tier), key, c});
   }
 
   bool

@@ -56,6 +56,9 @@ struct InflationOptions
    * Such cells are added only where the rescue rings reach no vertex
    * otherwise. */
   const std::vector<char>* seen = nullptr;
+  /** With seen: how many lines of sight meet each cell; the rescue adds
+   * those met by the fewest first. */
+  const std::vector<std::uint32_t>* lines_per_cell = nullptr;
   /** Called now and then with the fraction of vertices reached; false
    * cancels (Inflation::cancelled). */
   std::function<bool(double)> progress;

@@ -12,6 +12,7 @@
 
 #include <pcl_gamma/reconstruction.h>
 
+#include <algorithm>
 #include <chrono>
 
 namespace pcl_gamma
@@ -34,22 +35,74 @@ finish(Reconstruction& out, ConstrictionResult r)
   out.volume = r.volume;
 }
 
-/** The status's lines of sight that cross the finished mesh, counted on
- * the triangles themselves (so also after the γ(c) augmentation). */
-void
-countCrossings(Reconstruction& out,
-               const Delaunay3D& dt,
-               const double* xyz,
-               const std::vector<detail::SightLine>& lines)
+/** The points whose line of sight crosses \a triangles, counted on the
+ * triangles themselves (so also after the γ(c) augmentation). */
+std::vector<std::uint32_t>
+crossingLines(const Delaunay3D& dt,
+              const double* xyz,
+              const std::vector<std::array<std::uint32_t, 3>>& triangles,
+              const std::vector<detail::SightLine>& lines)
 {
-  if (lines.empty() || out.triangles.empty())
-    return;
+  std::vector<std::uint32_t> crossing;
+  if (lines.empty() || triangles.empty())
+    return crossing;
   std::vector<std::uint32_t> representative(dt.numPoints());
   for (std::uint32_t v = 0; v < dt.numPoints(); ++v)
     representative[v] = dt.representative(v);
-  for (const std::uint32_t k :
-       detail::linesCrossingMesh(xyz, out.triangles, lines, representative))
-    out.status.lines_crossing.push_back(lines[k].point);
+  for (const std::uint32_t k : detail::linesCrossingMesh(xyz, triangles, lines, representative))
+    crossing.push_back(lines[k].point);
+  return crossing;
+}
+
+/** What one inflation gave. */
+struct Inflated
+{
+  bool cancelled = false;
+  std::size_t reached = 0, unfold_flips = 0;
+  ConstrictionResult result; ///< complete and a closed sphere, or not used
+  bool usable = false;
+  std::vector<std::uint32_t> crossing; ///< points whose line of sight crosses it
+};
+
+/** DESIGN §1.2b: the labelled inside grown as a ball, unfolded, and its
+ * boundary checked whole. \a seen (or null) is kept out of the growth where
+ * every vertex can still be reached, and out of the unfolding; \a seen_all
+ * goes first in the carving from the grown solid. */
+Inflated
+inflateOnce(const Delaunay3D& dt,
+            const detail::CellLabels& labels,
+            const std::vector<char>* seen,
+            const std::vector<std::uint32_t>* lines_per_cell,
+            const std::shared_ptr<std::vector<char>>& seen_all,
+            const ReconstructionOptions& options)
+{
+  Inflated out;
+  detail::InflationOptions iopt;
+  iopt.seen = seen;
+  iopt.lines_per_cell = lines_per_cell;
+  if (options.progress)
+    iopt.progress = [&](double fraction) { return options.progress("constriction", fraction); };
+  detail::Inflation grown = detail::inflate(dt, labels, iopt);
+  out.cancelled = grown.cancelled;
+  out.reached = grown.vertices_reached;
+  if (grown.cancelled || grown.vertices_reached != dt.numVertices())
+    return out;
+  if (options.unfold) {
+    detail::FlipOptions fopt;
+    fopt.forbidden = seen_all.get();
+    out.unfold_flips = detail::flipToUnfold(dt, grown.solid, fopt).flips;
+  }
+  ConstrictionOptions from_solid;
+  from_solid.seen = seen_all;
+  if (options.progress)
+    from_solid.progress = [&](const char* stage, double fraction) {
+      return options.progress(stage, fraction);
+    };
+  from_solid.initial_solid = std::make_shared<std::vector<char>>(std::move(grown.solid));
+  out.result = constrict(dt, from_solid);
+  out.cancelled = out.result.status == ConstrictionResult::Status::Cancelled;
+  out.usable = out.result.complete() && detail::isClosedSphere(out.result.triangles, nullptr);
+  return out;
 }
 
 } // namespace
@@ -103,55 +156,53 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
   // local spacing count as constriction time.
   t0 = Clock::now();
   std::shared_ptr<std::vector<char>> seen;
+  std::vector<std::uint32_t> lines_per_cell;
   if (!lines.empty()) {
     seen = std::make_shared<std::vector<char>>();
-    if (!detail::cellsSeenThrough(dt, lines, *seen, status.message)) {
+    if (!detail::cellsSeenThrough(dt, lines, *seen, status.message, &lines_per_cell)) {
       status.code = ReconstructionStatus::Code::BadInput;
       return out;
     }
   }
   if (options.inflate) {
-    // DESIGN §1.2b: the labelled inside, grown as a ball. Its boundary is
-    // checked whole before it is used; anything short of a Hamilton
-    // polyhedron falls back to the carving.
-    const detail::CellLabels labels = detail::labelCells(dt, seen.get());
-    detail::InflationOptions iopt;
-    iopt.seen = seen.get();
-    if (options.progress)
-      iopt.progress = [&](double fraction) { return options.progress("constriction", fraction); };
-    detail::Inflation grown = detail::inflate(dt, labels, iopt);
-    if (grown.cancelled) {
-      status.code = ReconstructionStatus::Code::Cancelled;
-      status.message = "cancelled by the progress callback";
-      return out;
-    }
-    status.inflation_reached = grown.vertices_reached;
-    if (grown.vertices_reached == dt.numVertices()) {
-      if (options.unfold) {
-        detail::FlipOptions fopt;
-        fopt.forbidden = seen.get();
-        status.unfold_flips = detail::flipToUnfold(dt, grown.solid, fopt).flips;
-      }
-      ConstrictionOptions from_solid;
-      from_solid.seen = seen;
-      if (options.progress)
-        from_solid.progress = [&](const char* stage, double fraction) {
-          return options.progress(stage, fraction);
-        };
-      from_solid.initial_solid = std::make_shared<std::vector<char>>(std::move(grown.solid));
-      ConstrictionResult r = constrict(dt, from_solid);
-      if (r.status == ConstrictionResult::Status::Cancelled) {
+    // DESIGN §1.2b: the labelled inside, grown as a ball; anything short of a
+    // Hamilton polyhedron falls back to the carving. With lines of sight
+    // (issue 11) the growth keeps out of the cells they meet, once with the
+    // labels of the points alone and once with those cells labelled outside
+    // first; neither is better everywhere, so the mesh that fewer lines
+    // cross is kept (the first on a tie). If neither reaches every point,
+    // the growth without them, which the carving from it then cleans.
+    const detail::CellLabels labels = detail::labelCells(dt);
+    std::vector<Inflated> tries;
+    tries.push_back(inflateOnce(dt, labels, seen.get(), &lines_per_cell, seen, options));
+    if (seen && !tries.back().cancelled)
+      tries.push_back(
+          inflateOnce(dt, detail::labelCells(dt, seen.get()), seen.get(), &lines_per_cell, seen,
+                      options));
+    if (seen && !tries.back().cancelled &&
+        std::none_of(tries.begin(), tries.end(), [](const Inflated& t) { return t.usable; }))
+      tries.push_back(inflateOnce(dt, labels, nullptr, nullptr, seen, options));
+    Inflated* best = nullptr;
+    for (Inflated& t : tries) {
+      if (t.cancelled) {
         status.code = ReconstructionStatus::Code::Cancelled;
-        status.message = r.message;
+        status.message = "cancelled by the progress callback";
         return out;
       }
-      if (r.complete() && detail::isClosedSphere(r.triangles, nullptr)) {
-        status.seconds_constriction = std::chrono::duration<double>(Clock::now() - t0).count();
-        status.inflated = true;
-        finish(out, std::move(r));
-        countCrossings(out, dt, xyz, lines);
-        return out;
-      }
+      status.inflation_reached = std::max(status.inflation_reached, t.reached);
+      if (!t.usable)
+        continue;
+      t.crossing = crossingLines(dt, xyz, t.result.triangles, lines);
+      if (!best || t.crossing.size() < best->crossing.size())
+        best = &t;
+    }
+    if (best) {
+      status.seconds_constriction = std::chrono::duration<double>(Clock::now() - t0).count();
+      status.inflated = true;
+      status.unfold_flips = best->unfold_flips;
+      status.lines_crossing = std::move(best->crossing);
+      finish(out, std::move(best->result));
+      return out;
     }
   }
   ConstrictionOptions copt;
@@ -189,7 +240,7 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
     return out;
   }
   finish(out, std::move(r));
-  countCrossings(out, dt, xyz, lines);
+  status.lines_crossing = crossingLines(dt, xyz, out.triangles, lines);
   return out;
 }
 

@@ -202,10 +202,13 @@ bool
 cellsSeenThrough(const Delaunay3D& dt,
                  const std::vector<SightLine>& lines,
                  std::vector<char>& seen,
-                 std::string& error)
+                 std::string& error,
+                 std::vector<std::uint32_t>* lines_per_cell)
 {
   const std::size_t nc = dt.numCells();
   seen.assign(nc, 0);
+  if (lines_per_cell)
+    lines_per_cell->assign(nc, 0);
   if (lines.empty())
     return true;
   const std::vector<std::uint32_t> incident = dt.incidentCells();
@@ -229,6 +232,8 @@ cellsSeenThrough(const Delaunay3D& dt,
         return;
       inside_hull = inside_hull || holds_q;
       seen[c] = 1;
+      if (lines_per_cell)
+        ++(*lines_per_cell)[c];
       queue.push_back(c);
     };
     queue.clear();

@@ -44,12 +44,14 @@ sightLines(const double* xyz,
 /** Per cell of \a dt: 1 when it is finite and the open segment of some line
  * meets its closure. False with a message when a viewpoint lies in the
  * closed convex hull of the points (a scan taken from inside: no closed
- * surface seen from outside can be meshed from it). */
+ * surface seen from outside can be meshed from it). With \a lines_per_cell,
+ * also how many lines meet each cell. */
 bool
 cellsSeenThrough(const Delaunay3D& dt,
                  const std::vector<SightLine>& lines,
                  std::vector<char>& seen,
-                 std::string& error);
+                 std::string& error,
+                 std::vector<std::uint32_t>* lines_per_cell = nullptr);
 
 /** The lines (indices into \a lines) whose open segment meets a triangle of
  * the mesh that is not incident to the line's point. Points are \a xyz
