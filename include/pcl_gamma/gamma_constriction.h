@@ -7,9 +7,12 @@
 #include <pcl_gamma/reconstruction.h>
 
 #include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 #include <pcl/PolygonMesh.h>
 #include <pcl/surface/reconstruction.h>
 #include <pcl/Vertices.h>
+
+#include <Eigen/Core>
 
 #include <array>
 #include <functional>
@@ -81,6 +84,11 @@ public:
     bool inflated = false;               ///< the mesh is the inflation's (false: the carving's)
     std::size_t unfold_flips = 0;        ///< edges flipped to unfold the inflation's surface
     std::size_t cells_removed_gamma = 0; ///< tetrahedra removed on the gamma(c) graph
+    std::size_t lines_of_sight = 0;      ///< points that had a viewpoint
+    /** \brief Input cloud indices of the points whose line of sight crosses
+     * the mesh (where keeping out of it would have left a point off the
+     * surface). */
+    std::vector<index_t> lines_crossing;
     double seconds_delaunay = 0.0;
     double seconds_constriction = 0.0;
     double seconds_augmentation = 0.0; ///< 0 when nothing locked
@@ -225,6 +233,50 @@ public:
     return unfold_;
   }
 
+  /** \brief One viewpoint (the scanner's position) for every point, in the
+   * cloud's frame: the segment from each point to it is empty space, and the
+   * mesh keeps out of it wherever every point can still be reached
+   * (getStatus().lines_crossing lists the lines it could not). It must lie
+   * outside the convex hull of the points (else BadInput). It takes
+   * precedence over per-point viewpoints. Not taken from the cloud's
+   * sensor_origin_ by itself: PCL leaves that at 0 0 0 for every cloud; pass
+   * it here when it is the real sensor position. */
+  void
+  setViewpoint(const Eigen::Vector3d& viewpoint)
+  {
+    viewpoint_ = viewpoint;
+    has_viewpoint_ = true;
+  }
+  /** \brief Forget the viewpoint given by setViewpoint(). */
+  void
+  resetViewpoint()
+  {
+    has_viewpoint_ = false;
+  }
+  /** \brief The viewpoint given by setViewpoint(); false when none. */
+  bool
+  getViewpoint(Eigen::Vector3d& viewpoint) const
+  {
+    if (has_viewpoint_)
+      viewpoint = viewpoint_;
+    return has_viewpoint_;
+  }
+
+  /** \brief For point types with vp_x, vp_y and vp_z fields
+   * (pcl::PointWithViewpoint), use each point's viewpoint as its line of
+   * sight (default on; a point with a non-finite viewpoint has none). */
+  void
+  setUsePointViewpoints(bool on)
+  {
+    use_point_viewpoints_ = on;
+  }
+  /** \brief Get whether per-point viewpoints are used. */
+  bool
+  getUsePointViewpoints() const
+  {
+    return use_point_viewpoints_;
+  }
+
   /** \brief After every point is on the surface, refine it (default on):
    * remove, each as one set, the groups of tetrahedra next to the surface
    * whose circumsphere is more than twice the local point spacing, where the
@@ -315,6 +367,9 @@ private:
   bool refine_ = true;
   bool inflate_ = true;
   bool unfold_ = true;
+  bool use_point_viewpoints_ = true;
+  bool has_viewpoint_ = false;
+  Eigen::Vector3d viewpoint_ = Eigen::Vector3d::Zero();
   ProgressCallback progress_;
   Status status_;
   std::vector<Tetrahedron> interior_;

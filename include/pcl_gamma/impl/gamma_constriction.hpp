@@ -34,10 +34,15 @@ pcl::GammaConstriction<PointInT>::performReconstruction(std::vector<pcl::Vertice
   // k-th one.
   const pcl::Indices& selected = *indices_;
   status_.points = selected.size();
-  std::vector<double> xyz;
+  std::vector<double> xyz, viewpoints;
   std::vector<index_t> map;
   xyz.reserve(3 * selected.size());
   map.reserve(selected.size());
+  // Per-point viewpoints, for point types that carry them.
+  constexpr bool kHasViewpoint = pcl::traits::has_field<PointInT, pcl::fields::vp_x>::value &&
+                                 pcl::traits::has_field<PointInT, pcl::fields::vp_y>::value &&
+                                 pcl::traits::has_field<PointInT, pcl::fields::vp_z>::value;
+  const bool per_point = kHasViewpoint && use_point_viewpoints_ && !has_viewpoint_;
   for (const index_t i : selected) {
     if (i < 0 || static_cast<std::size_t>(i) >= input_->size()) {
       status_.code = Code::BadInput;
@@ -52,6 +57,9 @@ pcl::GammaConstriction<PointInT>::performReconstruction(std::vector<pcl::Vertice
     }
     xyz.insert(xyz.end(), {double(p.x), double(p.y), double(p.z)});
     map.push_back(i);
+    if constexpr (kHasViewpoint)
+      if (per_point)
+        viewpoints.insert(viewpoints.end(), {double(p.vp_x), double(p.vp_y), double(p.vp_z)});
   }
   if (status_.skipped_nonfinite > 0)
     PCL_WARN("[pcl::%s::reconstruct] skipped %zu points with NaN or infinite coordinates\n",
@@ -69,6 +77,10 @@ pcl::GammaConstriction<PointInT>::performReconstruction(std::vector<pcl::Vertice
   options.unfold = unfold_;
   options.spacing_neighbours = spacing_neighbours_;
   options.progress = progress_;
+  if (has_viewpoint_)
+    options.viewpoints = {viewpoint_.x(), viewpoint_.y(), viewpoint_.z()};
+  else if (per_point && !map.empty())
+    options.viewpoints = std::move(viewpoints);
   const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(xyz.data(), map.size(), options);
 
   status_.code = r.status.code;
@@ -84,6 +96,9 @@ pcl::GammaConstriction<PointInT>::performReconstruction(std::vector<pcl::Vertice
   status_.cells_removed_gamma = r.status.cells_removed_gamma;
   for (const std::uint32_t k : r.status.inside)
     status_.inside.push_back(map[k]);
+  status_.lines_of_sight = r.status.lines_of_sight;
+  for (const std::uint32_t k : r.status.lines_crossing)
+    status_.lines_crossing.push_back(map[k]);
 
   if (status_.code == Code::BadInput && status_.skipped_nonfinite > 0)
     status_.message += " (" + std::to_string(status_.skipped_nonfinite) +
@@ -101,6 +116,11 @@ pcl::GammaConstriction<PointInT>::performReconstruction(std::vector<pcl::Vertice
               status_.duplicates_merged);
   if (status_.code == Code::Locked)
     PCL_WARN("[pcl::%s::reconstruct] %s\n", getClassName().c_str(), status_.message.c_str());
+  if (!status_.lines_crossing.empty())
+    PCL_WARN("[pcl::%s::reconstruct] %zu of %zu lines of sight cross the mesh\n",
+             getClassName().c_str(),
+             status_.lines_crossing.size(),
+             status_.lines_of_sight);
 
   polygons.resize(r.triangles.size());
   for (std::size_t t = 0; t < r.triangles.size(); ++t) {
