@@ -7,14 +7,24 @@
 // degeneracy is common there) it solves for the segment's parameter t with
 // exact integer fractions instead of orientation signs.
 
+#include "hamilton_validator.h"
 #include "sight_lines.h"
 #include "simplex_meet.h"
 
+#include <pcl_gamma/predicates.h>
+#include <pcl_gamma/reconstruction.h>
+#include <pcl_gamma/xyz_io.h>
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <random>
+#include <string>
+#include <vector>
 
 namespace
 {
@@ -293,6 +303,334 @@ TEST(SightLines, SegmentAndTriangleAgreeWithExactFractions)
   EXPECT_EQ(disagreements, 0);
   EXPECT_GT(meets, tried / 20);
   EXPECT_GT(coplanar, 100); // the in-plane cases were reached
+}
+
+// ---------------------------------------------------------------------------
+// Range scans with exact truth: the first hit of rays on a union of balls.
+
+struct Ball
+{
+  double c[3], r;
+};
+
+/** Balls along an arc: a closed, genus-0 shape with a deep concavity on the
+ * side of +y, where lines of sight reach in. */
+std::vector<Ball>
+arcOfBalls()
+{
+  std::vector<Ball> balls;
+  for (int k = 0; k < 7; ++k) {
+    const double a = -1.2 + 2.4 * k / 6.0;
+    balls.push_back(Ball{{1.6 * std::sin(a), -1.6 * std::cos(a), 0.0}, 0.55});
+  }
+  return balls;
+}
+
+/** A synthetic scan: \a rays rays from each eye, directions uniform in the
+ * cone around the shape; the first hit of each, kept when |cos| of its angle
+ * with the surface normal is in [min_cos, max_cos]. The points carry their
+ * eye as viewpoint. */
+void
+scan(const std::vector<Ball>& balls,
+     const std::vector<std::array<double, 3>>& eyes,
+     int rays,
+     double min_cos,
+     double max_cos,
+     std::vector<double>& xyz,
+     std::vector<double>& viewpoints)
+{
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (const auto& e : eyes) {
+    const double dist = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    const double axis[3] = {-e[0] / dist, -e[1] / dist, -e[2] / dist};
+    // An orthonormal frame around the axis.
+    double a[3] = {1, 0, 0};
+    if (std::fabs(axis[0]) > 0.9)
+      a[0] = 0, a[1] = 1;
+    double b1[3] = {axis[1] * a[2] - axis[2] * a[1], axis[2] * a[0] - axis[0] * a[2],
+                    axis[0] * a[1] - axis[1] * a[0]};
+    const double nb = std::sqrt(b1[0] * b1[0] + b1[1] * b1[1] + b1[2] * b1[2]);
+    for (double& x : b1)
+      x /= nb;
+    const double b2[3] = {axis[1] * b1[2] - axis[2] * b1[1], axis[2] * b1[0] - axis[0] * b1[2],
+                          axis[0] * b1[1] - axis[1] * b1[0]};
+    const double cos_max = std::cos(std::asin(std::min(1.0, 2.4 / dist)));
+    for (int k = 0; k < rays; ++k) {
+      const double z = cos_max + (1.0 - cos_max) * u(rng), phi = 2.0 * M_PI * u(rng);
+      const double s = std::sqrt(1.0 - z * z);
+      double d[3];
+      for (int j = 0; j < 3; ++j)
+        d[j] = z * axis[j] + s * (std::cos(phi) * b1[j] + std::sin(phi) * b2[j]);
+      double best = INFINITY;
+      const Ball* hit = nullptr;
+      for (const Ball& ball : balls) {
+        double w[3], bd = 0.0, ww = 0.0;
+        for (int j = 0; j < 3; ++j) {
+          w[j] = ball.c[j] - e[j];
+          bd += w[j] * d[j];
+          ww += w[j] * w[j];
+        }
+        const double disc = bd * bd - (ww - ball.r * ball.r);
+        if (disc <= 0.0)
+          continue;
+        const double t = bd - std::sqrt(disc);
+        if (t > 0.0 && t < best) {
+          best = t;
+          hit = &ball;
+        }
+      }
+      if (!hit)
+        continue;
+      double p[3], c = 0.0;
+      for (int j = 0; j < 3; ++j) {
+        p[j] = e[j] + best * d[j];
+        c += d[j] * (p[j] - hit->c[j]) / hit->r;
+      }
+      if (std::fabs(c) < min_cos || std::fabs(c) > max_cos)
+        continue;
+      xyz.insert(xyz.end(), p, p + 3);
+      viewpoints.insert(viewpoints.end(), e.begin(), e.end());
+    }
+  }
+}
+
+/** This test's own count of the lines of sight that cross a mesh: every
+ * triangle not incident to the point, after an exact bounding-box test,
+ * against the open segment by orientation signs; a segment in a triangle's
+ * plane counts as crossing (random data never has one). */
+std::vector<std::uint32_t>
+countCrossed(const std::vector<double>& xyz,
+             const std::vector<double>& viewpoints,
+             const std::vector<pcl_gamma_test::Triangle>& triangles,
+             std::size_t every = 1)
+{
+  using pcl_gamma::predicates::orient3d;
+  const bool one = viewpoints.size() == 3;
+  std::vector<std::uint32_t> crossed;
+  for (std::size_t i = 0; i < xyz.size() / 3; i += every) {
+    const double* p = &xyz[3 * i];
+    const double* q = one ? viewpoints.data() : &viewpoints[3 * i];
+    for (const auto& t : triangles) {
+      if (t[0] == i || t[1] == i || t[2] == i)
+        continue;
+      const double *a = &xyz[3 * t[0]], *b = &xyz[3 * t[1]], *c = &xyz[3 * t[2]];
+      bool apart = false;
+      for (int k = 0; k < 3 && !apart; ++k)
+        apart = std::max({a[k], b[k], c[k]}) < std::min(p[k], q[k]) ||
+                std::min({a[k], b[k], c[k]}) > std::max(p[k], q[k]);
+      if (apart)
+        continue;
+      const int o1 = orient3d(a, b, c, p), o2 = orient3d(a, b, c, q);
+      bool crosses = false;
+      if (o1 == 0 && o2 == 0)
+        crosses = true;
+      else if (o1 != 0 && o2 != 0 && o1 != o2) {
+        const int e1 = orient3d(p, q, a, b), e2 = orient3d(p, q, b, c), e3 = orient3d(p, q, c, a);
+        crosses = (e1 >= 0 && e2 >= 0 && e3 >= 0) || (e1 <= 0 && e2 <= 0 && e3 <= 0);
+      }
+      if (crosses) {
+        crossed.push_back(std::uint32_t(i));
+        break;
+      }
+    }
+  }
+  return crossed;
+}
+
+std::vector<pcl_gamma_test::Triangle>
+trianglesOf(const pcl_gamma::Reconstruction& r)
+{
+  return std::vector<pcl_gamma_test::Triangle>(r.triangles.begin(), r.triangles.end());
+}
+
+struct Measured
+{
+  std::size_t lines = 0, crossed_with = 0, crossed_without = 0;
+};
+
+/** Meshes \a xyz with and without its viewpoints; checks both are Hamilton
+ * polyhedra and that the status's count of crossing lines is this test's. */
+Measured
+meshBothWays(const std::vector<double>& xyz, const std::vector<double>& viewpoints)
+{
+  Measured m;
+  const std::size_t n = xyz.size() / 3;
+  const std::vector<std::uint32_t> vertices = pcl_gamma_test::distinctPoints(xyz);
+  for (const bool with : {true, false}) {
+    pcl_gamma::ReconstructionOptions options;
+    if (with)
+      options.viewpoints = viewpoints;
+    const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(xyz.data(), n, options);
+    EXPECT_TRUE(r.status.complete()) << r.status.message;
+    std::string why;
+    EXPECT_TRUE(pcl_gamma_test::isHamiltonPolyhedron(xyz, vertices, trianglesOf(r), &why)) << why;
+    const std::vector<std::uint32_t> crossed = countCrossed(xyz, viewpoints, trianglesOf(r));
+    if (with) {
+      m.lines = r.status.lines_of_sight;
+      m.crossed_with = crossed.size();
+      EXPECT_EQ(r.status.lines_crossing, crossed);
+    }
+    else {
+      EXPECT_EQ(r.status.lines_of_sight, 0u);
+      m.crossed_without = crossed.size();
+    }
+  }
+  ::testing::Test::RecordProperty("lines", int(m.lines));
+  ::testing::Test::RecordProperty("crossed_with", int(m.crossed_with));
+  ::testing::Test::RecordProperty("crossed_without", int(m.crossed_without));
+  return m;
+}
+
+TEST(SightLines, SixViewScanIsMeshedWithoutCrossingItsLines)
+{
+  std::vector<double> xyz, vp;
+  const double d = 8.0;
+  scan(arcOfBalls(),
+       {{{d, 0, 0}}, {{-d, 0, 0}}, {{0, d, 0}}, {{0, -d, 0}}, {{0, 0, d}}, {{0, 0, -d}}},
+       1300,
+       0.0,
+       1.0,
+       xyz,
+       vp);
+  ASSERT_GT(xyz.size() / 3, 1500u);
+  const Measured m = meshBothWays(xyz, vp);
+  EXPECT_EQ(m.lines, xyz.size() / 3);
+  EXPECT_LE(m.crossed_with * 1000, m.lines) << "no more than 0.1 % of the lines may cross";
+}
+
+TEST(SightLines, SingleViewIntoTheConcavity)
+{
+  std::vector<double> xyz, vp;
+  scan(arcOfBalls(), {{{0.0, 7.0, 2.0}}}, 6000, 0.0, 1.0, xyz, vp);
+  ASSERT_GT(xyz.size() / 3, 1000u);
+  const Measured m = meshBothWays(xyz, vp);
+  EXPECT_LE(m.crossed_with * 1000, m.lines);
+  // Without its lines of sight the mesh crosses them: the test is not void.
+  EXPECT_GT(m.crossed_without, m.crossed_with);
+}
+
+TEST(SightLines, GrazingViewOnly)
+{
+  // Only the hits within 70 degrees of grazing: the silhouettes and the
+  // concavity's walls, the hardest lines to keep.
+  std::vector<double> xyz, vp;
+  scan(arcOfBalls(), {{{0.0, 7.0, 2.0}}, {{7.0, 0.0, -1.0}}}, 20000, 0.0, 0.35, xyz, vp);
+  ASSERT_GT(xyz.size() / 3, 800u);
+  const Measured m = meshBothWays(xyz, vp);
+  EXPECT_LE(m.crossed_with * 1000, m.lines);
+  EXPECT_GT(m.crossed_without, m.crossed_with);
+}
+
+TEST(SightLines, ViewpointsThatCannotBeUsedAreBadInput)
+{
+  std::vector<double> xyz, vp;
+  scan(arcOfBalls(), {{{0.0, 7.0, 2.0}}}, 500, 0.0, 1.0, xyz, vp);
+  const std::size_t n = xyz.size() / 3;
+  auto status = [&](const std::vector<double>& viewpoints) {
+    pcl_gamma::ReconstructionOptions options;
+    options.viewpoints = viewpoints;
+    const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(xyz.data(), n, options);
+    EXPECT_TRUE(r.triangles.empty());
+    return r.status;
+  };
+  // Inside the convex hull (the middle of the arc's chord), and on it (a point).
+  pcl_gamma::ReconstructionStatus s = status({0.0, -1.0, 0.0});
+  EXPECT_EQ(s.code, pcl_gamma::ReconstructionStatus::Code::BadInput);
+  EXPECT_NE(s.message.find("inside the convex hull"), std::string::npos) << s.message;
+  // A point of the hull itself: the farthest along +y.
+  std::size_t top = 0;
+  for (std::size_t i = 1; i < n; ++i)
+    if (xyz[3 * i + 1] > xyz[3 * top + 1])
+      top = i;
+  std::vector<double> on_hull(vp);
+  for (int k = 0; k < 3; ++k)
+    on_hull[3 * (top == 0 ? 1 : 0) + k] = xyz[3 * top + k];
+  s = status(on_hull);
+  EXPECT_EQ(s.code, pcl_gamma::ReconstructionStatus::Code::BadInput);
+  EXPECT_NE(s.message.find("convex hull"), std::string::npos) << s.message;
+  s = status({1.0, 2.0, 3.0, 4.0, 5.0, 6.0});
+  EXPECT_EQ(s.code, pcl_gamma::ReconstructionStatus::Code::BadInput);
+  EXPECT_NE(s.message.find("viewpoint coordinates"), std::string::npos) << s.message;
+  s = status({0.0, NAN, 9.0});
+  EXPECT_EQ(s.code, pcl_gamma::ReconstructionStatus::Code::BadInput);
+  EXPECT_NE(s.message.find("not finite"), std::string::npos) << s.message;
+}
+
+TEST(SightLines, PerPointViewpointsMayBeMissing)
+{
+  std::vector<double> xyz, vp;
+  scan(arcOfBalls(), {{{0.0, 7.0, 2.0}}}, 800, 0.0, 1.0, xyz, vp);
+  const std::size_t n = xyz.size() / 3;
+  for (std::size_t i = 0; i < n; i += 3)
+    vp[3 * i] = NAN; // a third of the points have no viewpoint
+  pcl_gamma::ReconstructionOptions options;
+  options.viewpoints = vp;
+  const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(xyz.data(), n, options);
+  EXPECT_TRUE(r.status.complete()) << r.status.message;
+  EXPECT_EQ(r.status.lines_of_sight, n - (n + 2) / 3);
+}
+
+/** Points of an xyz file, or empty. */
+std::vector<double>
+readPoints(const std::string& path)
+{
+  std::vector<double> xyz;
+  std::ifstream in(path);
+  if (!in)
+    return xyz;
+  std::string error;
+  pcl_gamma::readXyz(in, path, xyz, &error);
+  return xyz;
+}
+
+// PCL's bunny.pcd: one real range scan, downsampled from the Stanford scan
+// bun000, in its frame. bun000 was scanned along +z: of lines from its
+// points towards +z, 33 of 4,026 meet the true bunny (shared bunny.off, the
+// same frame) 1 mm off the point, against 2,051 or more along the other axis
+// directions. Its VIEWPOINT is not in the file; a viewpoint far along +z
+// stands for the scanner.
+const std::vector<double> kStanfordView = {0.0, 0.11, 100.0};
+
+TEST(SightLines, RealScanBunny)
+{
+  const std::vector<double> xyz = readPoints(std::string(PCL_GAMMA_TEST_DATA_DIR) + "/bunny.pcd.xyz");
+  ASSERT_EQ(xyz.size(), 3u * 397u);
+  const Measured m = meshBothWays(xyz, kStanfordView);
+  EXPECT_EQ(m.lines, 397u);
+  EXPECT_EQ(m.crossed_with, 0u);
+  EXPECT_GT(m.crossed_without, 0u);
+}
+
+// The whole scan bun000 (shared data, no licence to copy it here): 40,256
+// points. The lines that still cross are where a point can be reached only
+// through a cell that a line meets (noise in front of its neighbours); the
+// status says which, and a sample of them is checked here.
+TEST(SightLines, RealScanBun000)
+{
+  const std::vector<double> xyz =
+      readPoints(std::string(PCL_GAMMA_SHARED_DATA_DIR) + "/bun000.ply.xyz");
+  if (xyz.empty())
+    GTEST_SKIP() << "no ../shared/data";
+  const std::size_t n = xyz.size() / 3;
+  pcl_gamma::ReconstructionOptions options;
+  options.viewpoints = kStanfordView;
+  const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(xyz.data(), n, options);
+  ASSERT_TRUE(r.status.complete()) << r.status.message;
+  std::string why;
+  EXPECT_TRUE(pcl_gamma_test::isHamiltonPolyhedron(
+      xyz, pcl_gamma_test::distinctPoints(xyz), trianglesOf(r), &why))
+      << why;
+  // Every 50th line, counted by this test, against the status.
+  const std::size_t every = 50;
+  const std::vector<std::uint32_t> crossed = countCrossed(xyz, kStanfordView, trianglesOf(r), every);
+  std::vector<std::uint32_t> sampled;
+  for (const std::uint32_t i : r.status.lines_crossing)
+    if (i % every == 0)
+      sampled.push_back(i);
+  EXPECT_EQ(sampled, crossed);
+  EXPECT_LE(r.status.lines_crossing.size() * 200, n) << "at most 0.5 %";
+  RecordProperty("lines_crossing", int(r.status.lines_crossing.size()));
 }
 
 } // namespace
