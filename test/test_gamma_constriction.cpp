@@ -489,6 +489,68 @@ cloudOf(const std::vector<std::array<float, 3>>& points)
 }
 
 // An empty cloud and clouds of 1, 2 and 3 points: BadInput, no mesh.
+// Issue 11: a viewpoint for the whole cloud, or one per point from the vp_x,
+// vp_y, vp_z fields (with NaN points and setIndices); the status lists the
+// lines that cross in input cloud indices.
+TEST(GammaConstriction, Viewpoints)
+{
+  const Cloud::Ptr cloud = loadPcd("bunny.pcd");
+  GC gc;
+  gc.setInputCloud(cloud);
+  Eigen::Vector3d vp;
+  EXPECT_FALSE(gc.getViewpoint(vp));
+  pcl::PolygonMesh plain;
+  gc.reconstruct(plain);
+  EXPECT_EQ(gc.getStatus().lines_of_sight, 0u);
+  // The Stanford scan's direction, +z (test_sight_lines.cpp says how it is known).
+  gc.setViewpoint(Eigen::Vector3d(0.0, 0.11, 100.0));
+  ASSERT_TRUE(gc.getViewpoint(vp));
+  EXPECT_EQ(vp.z(), 100.0);
+  pcl::PolygonMesh seen;
+  gc.reconstruct(seen);
+  const std::vector<double> xyz = coordinates(*cloud);
+  const std::vector<std::uint32_t> all = firstOfGroup(xyz, allIndices(cloud->size()));
+  checkComplete(gc, xyz, all, seen.polygons, "bunny with a viewpoint");
+  EXPECT_EQ(gc.getStatus().lines_of_sight, 397u);
+  EXPECT_TRUE(gc.getStatus().lines_crossing.empty());
+  // Inside the convex hull: an error and no mesh.
+  gc.setViewpoint(Eigen::Vector3d(-0.02, 0.1, 0.0));
+  pcl::PolygonMesh none;
+  gc.reconstruct(none);
+  EXPECT_EQ(gc.getStatus().code, pcl_gamma::ReconstructionStatus::Code::BadInput);
+  EXPECT_NE(gc.getStatus().message.find("convex hull"), std::string::npos);
+  EXPECT_TRUE(none.polygons.empty());
+  gc.resetViewpoint();
+  EXPECT_FALSE(gc.getViewpoint(vp));
+
+  // Per point: every other point of the cloud, a NaN among them, each seen
+  // from +z; one point with no viewpoint (NaN).
+  pcl::PointCloud<pcl::PointWithViewpoint>::Ptr with(new pcl::PointCloud<pcl::PointWithViewpoint>);
+  for (const auto& p : *cloud) {
+    pcl::PointWithViewpoint q;
+    q.x = p.x, q.y = p.y, q.z = p.z;
+    q.vp_x = 0.0f, q.vp_y = 0.11f, q.vp_z = 100.0f;
+    with->push_back(q);
+  }
+  (*with)[4].x = std::numeric_limits<float>::quiet_NaN();
+  (*with)[6].vp_z = std::numeric_limits<float>::quiet_NaN();
+  pcl::IndicesPtr indices(new pcl::Indices);
+  for (pcl::index_t i = 0; i < pcl::index_t(with->size()); i += 2)
+    indices->push_back(i);
+  pcl::GammaConstriction<pcl::PointWithViewpoint> per;
+  per.setInputCloud(with);
+  per.setIndices(indices);
+  pcl::PolygonMesh mesh;
+  per.reconstruct(mesh);
+  ASSERT_TRUE(per.getStatus().complete()) << per.getStatus().message;
+  EXPECT_EQ(per.getStatus().skipped_nonfinite, 1u);
+  EXPECT_EQ(per.getStatus().lines_of_sight, indices->size() - 2);
+  EXPECT_TRUE(per.getStatus().lines_crossing.empty());
+  per.setUsePointViewpoints(false);
+  per.reconstruct(mesh);
+  EXPECT_EQ(per.getStatus().lines_of_sight, 0u);
+}
+
 TEST(GammaConstriction, TooFewPoints)
 {
   GC gc;

@@ -287,6 +287,64 @@ TEST(PcdReader, DoubleFieldsKeepTheirBits)
   }
 }
 
+// ---------------------------------------------------- PCD viewpoints (issue 11)
+
+// pcl::PointWithViewpoint clouds written by PCL, and the same fields as
+// doubles (as other tools write them): the viewpoints come out per point,
+// and VIEWPOINT as the sensor origin.
+TEST(PcdReader, ViewpointFieldsAndLine)
+{
+  pcl::PointCloud<pcl::PointWithViewpoint> cloud;
+  for (int i = 0; i < 5; ++i) {
+    pcl::PointWithViewpoint p;
+    p.x = 0.1f * float(i), p.y = 1.0f, p.z = -2.0f;
+    p.vp_x = 10.0f + float(i), p.vp_y = 0.5f, p.vp_z = 3.0f;
+    cloud.push_back(p);
+  }
+  cloud.sensor_origin_ = Eigen::Vector4f(4.0f, 5.0f, 6.0f, 0.0f);
+  for (const std::string d : kAllData) {
+    SCOPED_TRACE(d);
+    const PointSet p = parsed(parsePcd, pclPcd(cloud, d));
+    ASSERT_EQ(p.size(), 5u);
+    ASSERT_EQ(p.viewpoints.size(), 15u);
+    for (std::size_t i = 0; i < 5; ++i) {
+      EXPECT_EQ(p.viewpoints[3 * i], double(cloud[i].vp_x));
+      EXPECT_EQ(p.viewpoints[3 * i + 1], 0.5);
+      EXPECT_EQ(p.viewpoints[3 * i + 2], 3.0);
+    }
+    EXPECT_TRUE(p.has_sensor_origin);
+    EXPECT_EQ(p.sensor_origin[0], 4.0);
+    EXPECT_EQ(p.sensor_origin[2], 6.0);
+  }
+  const std::vector<Field> doubles = {{"x", pcl::PCLPointField::FLOAT64, 1},
+                                      {"y", pcl::PCLPointField::FLOAT64, 1},
+                                      {"z", pcl::PCLPointField::FLOAT64, 1},
+                                      {"vp_x", pcl::PCLPointField::FLOAT64, 1},
+                                      {"vp_y", pcl::PCLPointField::FLOAT64, 1},
+                                      {"vp_z", pcl::PCLPointField::FLOAT64, 1}};
+  const PointSet q = parsed(parsePcd, pclPcd(makeCloud(doubles, kDoubles), "binary"));
+  EXPECT_TRUE(sameBits(q.xyz, kDoubles));
+  ASSERT_EQ(q.viewpoints.size(), q.xyz.size());
+  EXPECT_EQ(q.viewpoints[0], 0.0); // makeCloud's filler: (i + j) % 100
+  EXPECT_EQ(q.viewpoints[3], 1.0);
+  // No viewpoint fields, no VIEWPOINT line: neither is claimed.
+  const PointSet r = parsed(parsePcd, "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+                                       "WIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
+  EXPECT_TRUE(r.viewpoints.empty());
+  EXPECT_FALSE(r.has_sensor_origin);
+}
+
+TEST(PlyReader, ViewpointProperties)
+{
+  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n"
+                          "property float y\nproperty float z\nproperty double vp_x\n"
+                          "property double vp_y\nproperty double vp_z\nend_header\n"
+                          "1 2 3 0.1 0.2 0.3\n4 5 6 7 8 9\n";
+  const PointSet p = parsed(parsePly, ply);
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p.viewpoints, (std::vector<double>{0.1, 0.2, 0.3, 7, 8, 9}));
+}
+
 // ------------------------------------------------------- PCD float fields
 
 TEST(PcdReader, AsciiFloatsMatchPcl)

@@ -214,4 +214,47 @@ TEST(Program, AugmentationOnAndOff)
   EXPECT_NE(off.find("\"c_used\":0"), std::string::npos) << off;
 }
 
+// Issue 11: --viewpoint X,Y,Z and sensor, per-point vp_x/vp_y/vp_z fields
+// used by default, --no-viewpoints; the stats count the lines of sight.
+TEST(Program, Viewpoints)
+{
+  const std::string stats = tmp("vp.json");
+  const std::string bunny = kData + "/bunny.pcd";
+  ASSERT_EQ(run("--viewpoint 0,0.11,100 --stats " + stats + " " + bunny + " " + tmp("vp.ply")), 0);
+  std::string j = readAll(stats);
+  EXPECT_NE(j.find("\"lines_of_sight\":397"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"lines_crossing\":0"), std::string::npos) << j;
+  // Without a viewpoint some lines cross (the stats count none: no lines).
+  ASSERT_EQ(run("--stats " + stats + " " + bunny + " " + tmp("vp.ply")), 0);
+  EXPECT_NE(readAll(stats).find("\"lines_of_sight\":0"), std::string::npos);
+
+  std::string err;
+  EXPECT_EQ(run("--viewpoint sensor " + bunny + " " + tmp("vp.ply"), &err), 1);
+  EXPECT_NE(err.find("no VIEWPOINT line"), std::string::npos) << err;
+  EXPECT_EQ(run("--viewpoint -0.02,0.1,0 " + bunny + " " + tmp("vp_bad.ply"), &err), 1);
+  EXPECT_NE(err.find("inside the convex hull"), std::string::npos) << err;
+  EXPECT_FALSE(exists(tmp("vp_bad.ply")));
+  EXPECT_EQ(run("--viewpoint 1,2 " + bunny + " " + tmp("vp.ply"), &err), 1);
+  EXPECT_NE(err.find("--viewpoint needs"), std::string::npos) << err;
+
+  // A PCD with double coordinates and viewpoint fields, and a VIEWPOINT line.
+  const std::string pcd = tmp("vp.pcd");
+  {
+    std::ofstream out(pcd);
+    out << "VERSION 0.7\nFIELDS x y z vp_x vp_y vp_z\nSIZE 8 8 8 8 8 8\nTYPE F F F F F F\n"
+           "COUNT 1 1 1 1 1 1\nWIDTH 8\nHEIGHT 1\nVIEWPOINT 5 5 5 1 0 0 0\nPOINTS 8\n"
+           "DATA ascii\n";
+    for (int i = 0; i < 8; ++i)
+      out << (i & 1) << " " << ((i >> 1) & 1) << " " << ((i >> 2) & 1) + 0.001 * i
+          << " 0.5 0.5 10\n";
+  }
+  ASSERT_EQ(run("--stats " + stats + " " + pcd + " " + tmp("vp.ply")), 0);
+  j = readAll(stats);
+  EXPECT_NE(j.find("\"lines_of_sight\":8"), std::string::npos) << j;
+  ASSERT_EQ(run("--no-viewpoints --stats " + stats + " " + pcd + " " + tmp("vp.ply")), 0);
+  EXPECT_NE(readAll(stats).find("\"lines_of_sight\":0"), std::string::npos);
+  ASSERT_EQ(run("--viewpoint sensor --stats " + stats + " " + pcd + " " + tmp("vp.ply")), 0);
+  EXPECT_NE(readAll(stats).find("\"lines_of_sight\":8"), std::string::npos);
+}
+
 } // namespace
