@@ -224,6 +224,27 @@ def dimpled():
     return grid_surface(point)
 
 
+def mushroom():
+    # Held out for issue 11 (lines of sight): a stem under a wide cap, whose
+    # underside is a deep annular overhang.
+    outline = [(0.0, 0.0), (0.22, 0.0), (0.24, 0.04), (0.16, 0.12), (0.13, 0.45),
+               (0.2, 0.52), (0.45, 0.55), (0.62, 0.58), (0.68, 0.66), (0.6, 0.8),
+               (0.35, 0.93), (0.0, 0.97)]
+    lengths = [math.dist(outline[i], outline[i + 1]) for i in range(len(outline) - 1)]
+    total = sum(lengths)
+
+    def profile(s):
+        d = s * total
+        for i, l in enumerate(lengths):
+            if d <= l or i == len(lengths) - 1:
+                t = min(d / l, 1.0)
+                (r0, z0), (r1, z1) = outline[i], outline[i + 1]
+                return r0 + t * (r1 - r0), z0 + t * (z1 - z0)
+            d -= l
+
+    return revolution(profile, 400, 160)
+
+
 def area(p, q, r):
     u = [q[i] - p[i] for i in range(3)]
     v = [r[i] - p[i] for i in range(3)]
@@ -239,7 +260,7 @@ def main():
     shape, n, seed, outdir = args[0], int(float(args[1])), int(args[2]), args[3]
     verts, tris = {'candlestick': candlestick, 'dumbbell': dumbbell, 'bumpy': bumpy,
                    'plate': plate, 'spiky': spiky, 'twist': twist, 'gear': gear,
-                   'dimpled': dimpled}[shape]()
+                   'dimpled': dimpled, 'mushroom': mushroom}[shape]()
     zs = [v[2] for v in verts]
     z0, z1 = min(zs), max(zs)
     weights = []

@@ -26,7 +26,7 @@ pcl_gamma_add_gtest(test_augmentation_parts test_augmentation_parts.cpp)
 pcl_gamma_add_gtest(test_augmentation test_augmentation.cpp hamilton_validator.cpp)
 pcl_gamma_add_gtest(test_selection_rule test_selection_rule.cpp hamilton_validator.cpp)
 pcl_gamma_add_gtest(test_inflation test_inflation.cpp hamilton_validator.cpp)
-pcl_gamma_add_gtest(test_sight_lines test_sight_lines.cpp hamilton_validator.cpp)
+pcl_gamma_add_gtest(test_sight_lines test_sight_lines.cpp hamilton_validator.cpp line_crossings.cpp)
 
 # package.xml must parse with catkin_pkg (python3-catkin-pkg is a Debian
 # package for the system python, hence /usr/bin/python3).
@@ -51,7 +51,7 @@ if(PCL_GAMMA_BUILD_SAMPLES)
   target_link_libraries(test_point_files PRIVATE pcl_gamma_files ${PCL_IO_LIBRARIES})
 
   # The program's files read back by this directory's own readers.
-  pcl_gamma_add_gtest(test_exact_io test_exact_io.cpp mesh_file_reader.cpp hamilton_validator.cpp)
+  pcl_gamma_add_gtest(test_exact_io test_exact_io.cpp mesh_file_reader.cpp hamilton_validator.cpp line_crossings.cpp)
   target_compile_definitions(test_exact_io PRIVATE
     PCL_GAMMA_PROGRAM="$<TARGET_FILE:pcl_gamma_reconstruct>")
   add_dependencies(test_exact_io pcl_gamma_reconstruct)

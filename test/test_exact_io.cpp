@@ -10,6 +10,7 @@
 // frames (offsets 5e5 to 1e7) and at micrometre scale.
 
 #include "hamilton_validator.h"
+#include "line_crossings.h"
 #include "mesh_file_reader.h"
 #include "run_program.h"
 
@@ -226,6 +227,44 @@ TEST(ExactIo, BundledScanKeepsPclsFloats)
     xyz.insert(xyz.end(), {double(p.x), double(p.y), double(p.z)});
   for (const char* ext : {".ply", ".obj", ".vtk"})
     expectExactRoundTrip(kData + "/bunny.pcd", tmpPath(std::string("bunny") + ext), xyz, "float");
+}
+
+// Issue 11: a pcl::PointWithViewpoint scan, written by PCL; the program uses
+// its viewpoints by itself. The file it writes, read back here, is a
+// Hamilton polyhedron that none of the lines of sight crosses.
+TEST(ExactIo, ViewpointScanReadBack)
+{
+  pcl::PointCloud<pcl::PointXYZ> bunny;
+  ASSERT_EQ(pcl::io::loadPCDFile(kData + "/bunny.pcd", bunny), 0);
+  pcl::PointCloud<pcl::PointWithViewpoint> cloud;
+  std::vector<double> viewpoints;
+  for (const auto& p : bunny) {
+    pcl::PointWithViewpoint q;
+    q.x = p.x, q.y = p.y, q.z = p.z;
+    q.vp_x = 0.0f, q.vp_y = 0.11f, q.vp_z = 100.0f; // the scan's direction, +z
+    cloud.push_back(q);
+    viewpoints.insert(viewpoints.end(), {double(q.vp_x), double(q.vp_y), double(q.vp_z)});
+  }
+  const std::string input = tmpPath("bunny_vp.pcd"), output = tmpPath("bunny_vp.ply");
+  ASSERT_EQ(pcl::io::savePCDFileBinary(input, cloud), 0);
+  const std::string stats = tmpPath("bunny_vp.json");
+  std::string err;
+  ASSERT_EQ(runProgram("--stats " + stats + " " + input + " " + output, &err), 0) << err;
+  EXPECT_NE(readAll(stats).find("\"lines_of_sight\":397"), std::string::npos) << readAll(stats);
+  pcl_gamma_test::MeshFile file;
+  std::string why;
+  ASSERT_TRUE(pcl_gamma_test::readMeshFile(output, file, why)) << why;
+  ASSERT_EQ(file.xyz.size(), 3 * bunny.size()); // every point, in file order
+  std::vector<std::uint32_t> vertices(bunny.size());
+  for (std::uint32_t i = 0; i < vertices.size(); ++i)
+    vertices[i] = i;
+  EXPECT_TRUE(pcl_gamma_test::isHamiltonPolyhedron(file.xyz, vertices, file.triangles, &why))
+      << why;
+  EXPECT_TRUE(pcl_gamma_test::countCrossed(file.xyz, viewpoints, file.triangles).empty());
+  // Without them (--no-viewpoints) some lines cross: the check can fail.
+  ASSERT_EQ(runProgram("--no-viewpoints " + input + " " + output, &err), 0) << err;
+  ASSERT_TRUE(pcl_gamma_test::readMeshFile(output, file, why)) << why;
+  EXPECT_FALSE(pcl_gamma_test::countCrossed(file.xyz, viewpoints, file.triangles).empty());
 }
 
 // PCD with double fields is read as doubles (it used to come out as zeros).

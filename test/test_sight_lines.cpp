@@ -8,6 +8,7 @@
 // exact integer fractions instead of orientation signs.
 
 #include "hamilton_validator.h"
+#include "line_crossings.h"
 #include "sight_lines.h"
 #include "simplex_meet.h"
 
@@ -395,49 +396,6 @@ scan(const std::vector<Ball>& balls,
   }
 }
 
-/** This test's own count of the lines of sight that cross a mesh: every
- * triangle not incident to the point, after an exact bounding-box test,
- * against the open segment by orientation signs; a segment in a triangle's
- * plane counts as crossing (random data never has one). */
-std::vector<std::uint32_t>
-countCrossed(const std::vector<double>& xyz,
-             const std::vector<double>& viewpoints,
-             const std::vector<pcl_gamma_test::Triangle>& triangles,
-             std::size_t every = 1)
-{
-  using pcl_gamma::predicates::orient3d;
-  const bool one = viewpoints.size() == 3;
-  std::vector<std::uint32_t> crossed;
-  for (std::size_t i = 0; i < xyz.size() / 3; i += every) {
-    const double* p = &xyz[3 * i];
-    const double* q = one ? viewpoints.data() : &viewpoints[3 * i];
-    for (const auto& t : triangles) {
-      if (t[0] == i || t[1] == i || t[2] == i)
-        continue;
-      const double *a = &xyz[3 * t[0]], *b = &xyz[3 * t[1]], *c = &xyz[3 * t[2]];
-      bool apart = false;
-      for (int k = 0; k < 3 && !apart; ++k)
-        apart = std::max({a[k], b[k], c[k]}) < std::min(p[k], q[k]) ||
-                std::min({a[k], b[k], c[k]}) > std::max(p[k], q[k]);
-      if (apart)
-        continue;
-      const int o1 = orient3d(a, b, c, p), o2 = orient3d(a, b, c, q);
-      bool crosses = false;
-      if (o1 == 0 && o2 == 0)
-        crosses = true;
-      else if (o1 != 0 && o2 != 0 && o1 != o2) {
-        const int e1 = orient3d(p, q, a, b), e2 = orient3d(p, q, b, c), e3 = orient3d(p, q, c, a);
-        crosses = (e1 >= 0 && e2 >= 0 && e3 >= 0) || (e1 <= 0 && e2 <= 0 && e3 <= 0);
-      }
-      if (crosses) {
-        crossed.push_back(std::uint32_t(i));
-        break;
-      }
-    }
-  }
-  return crossed;
-}
-
 std::vector<pcl_gamma_test::Triangle>
 trianglesOf(const pcl_gamma::Reconstruction& r)
 {
@@ -465,7 +423,7 @@ meshBothWays(const std::vector<double>& xyz, const std::vector<double>& viewpoin
     EXPECT_TRUE(r.status.complete()) << r.status.message;
     std::string why;
     EXPECT_TRUE(pcl_gamma_test::isHamiltonPolyhedron(xyz, vertices, trianglesOf(r), &why)) << why;
-    const std::vector<std::uint32_t> crossed = countCrossed(xyz, viewpoints, trianglesOf(r));
+    const std::vector<std::uint32_t> crossed = pcl_gamma_test::countCrossed(xyz, viewpoints, trianglesOf(r));
     if (with) {
       m.lines = r.status.lines_of_sight;
       m.crossed_with = crossed.size();
@@ -623,7 +581,7 @@ TEST(SightLines, RealScanBun000)
       << why;
   // Every 50th line, counted by this test, against the status.
   const std::size_t every = 50;
-  const std::vector<std::uint32_t> crossed = countCrossed(xyz, kStanfordView, trianglesOf(r), every);
+  const std::vector<std::uint32_t> crossed = pcl_gamma_test::countCrossed(xyz, kStanfordView, trianglesOf(r), every);
   std::vector<std::uint32_t> sampled;
   for (const std::uint32_t i : r.status.lines_crossing)
     if (i % every == 0)
