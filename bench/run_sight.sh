@@ -17,7 +17,8 @@
 #    the scanner's position; bun000 was scanned along +z (of lines from its
 #    points towards +z, 33 of 4,026 meet bunny.off 1 mm off the point, 2,051
 #    or more along the other axes), so each point gets the viewpoint
-#    (0, 0.11, 100).
+#    (0, 0.11, 100); bun000 also along +z turned 5 degrees towards +y, the
+#    direction its points are consistent with (below).
 # 3. OUTDIR/sight.jsonl (compare's JSON lines) and bench/RESULTS_SIGHT.md.
 #
 # Environment: SHARED, SAMPLES (compare --samples, default 200000), PYTHON.
@@ -63,6 +64,13 @@ if [ -f "$shared/bunny.off" ]; then
     awk '{print "0 0.11 100"}' "$scan" >"$outdir/$name.vp"
     compare_set "$name" "$scan" "$shared/bunny.off" "$outdir/$name.vp"
   done
+  # bun000 along +z turned 5 degrees towards +y: there every point can be
+  # reached without a tetrahedron that a line meets (62 points cannot at 0
+  # degrees, 19 at 3, 12 at 7, 33 at 10); chosen from the data, so not held out.
+  if [ -f "$shared/bun000.ply.xyz" ]; then
+    awk '{print "0 8.825574274765817 99.61946980917456"}' "$shared/bun000.ply.xyz" >"$outdir/bun000_5deg.vp"
+    compare_set bun000_tilted_5deg "$shared/bun000.ply.xyz" "$shared/bunny.off" "$outdir/bun000_5deg.vp"
+  fi
 else
   echo "run_sight: $shared/bunny.off not found, the real scans are skipped" >&2
 fi

@@ -561,9 +561,13 @@ TEST(SightLines, RealScanBunny)
 }
 
 // The whole scan bun000 (shared data, no licence to copy it here): 40,256
-// points. The lines that still cross are where a point can be reached only
-// through a cell that a line meets (noise in front of its neighbours); the
-// status says which, and a sample of them is checked here.
+// points. Seen along +z exactly, 62 of its points have no tetrahedron joined
+// to the rest of the space no line meets, so each can only be reached
+// through one that a line meets; the status lists the lines that then
+// cross, and a sample of them is checked here. Along +z turned 5 degrees
+// towards +y every point can be reached without (62 points at 0 degrees, 19
+// at 3, 12 at 7, 33 at 10): the direction the scan itself is consistent
+// with, so no line may cross.
 TEST(SightLines, RealScanBun000)
 {
   const std::vector<double> xyz =
@@ -572,6 +576,13 @@ TEST(SightLines, RealScanBun000)
     GTEST_SKIP() << "no ../shared/data";
   const std::size_t n = xyz.size() / 3;
   pcl_gamma::ReconstructionOptions options;
+  const double tilt = 5.0 * M_PI / 180.0;
+  options.viewpoints = {0.0, 0.11 + 100.0 * std::sin(tilt), 100.0 * std::cos(tilt)};
+  const pcl_gamma::Reconstruction tilted = pcl_gamma::reconstruct(xyz.data(), n, options);
+  ASSERT_TRUE(tilted.status.complete()) << tilted.status.message;
+  EXPECT_TRUE(tilted.status.lines_crossing.empty()) << tilted.status.lines_crossing.size();
+  EXPECT_TRUE(pcl_gamma_test::countCrossed(xyz, options.viewpoints, trianglesOf(tilted), 50).empty());
+
   options.viewpoints = kStanfordView;
   const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(xyz.data(), n, options);
   ASSERT_TRUE(r.status.complete()) << r.status.message;
