@@ -472,10 +472,10 @@ runCompare(int argc, char** argv)
       }
       else if (arg == "--rules") {
         if (!parseMethods(value, methods))
-          return fail(
-              "--rules: expected a comma-separated list of inflate, grown, sight, gamma, cap, scaled_cap, "
-              "got '" +
-              value + "'");
+          return fail("--rules: expected a comma-separated list of inflate, grown, sight, gamma, "
+                      "cap, scaled_cap, "
+                      "got '" +
+                      value + "'");
       }
       else if (arg == "--viewpoints") {
         std::string error;

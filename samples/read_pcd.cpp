@@ -303,8 +303,7 @@ readBinary(const std::string& bytes,
   out.resize(3 * h.points);
   for (std::size_t i = 0; i < h.points; ++i)
     for (int k = 0; k < 3; ++k)
-      out[3 * i + k] =
-          decodeScalar(data + i * stride + xyz[k]->offset, xyz[k]->scalar, false);
+      out[3 * i + k] = decodeScalar(data + i * stride + xyz[k]->offset, xyz[k]->scalar, false);
   return true;
 }
 

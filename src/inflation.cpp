@@ -134,9 +134,7 @@ private:
     if (queued_[c])
       return; // its key never changes: one entry is enough
     queued_[c] = 1;
-    const Tier tier = isSeen(c)               ? kSeenTier
-                      : !labels_.inside[c] ? kOutsideTier
-                                           : kInsideTier;
+    const Tier tier = isSeen(c) ? kSeenTier : !labels_.inside[c] ? kOutsideTier : kInsideTier;
     double key = tier != kInsideTier ? labels_.radius[c] : -labels_.radius[c];
     if (tier == kSeenTier && options_.lines_per_cell)
       key = double((*options_.lines_per_cell)[c]);

@@ -176,9 +176,8 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
     std::vector<Inflated> tries;
     tries.push_back(inflateOnce(dt, labels, seen.get(), &lines_per_cell, seen, options));
     if (seen && !tries.back().cancelled)
-      tries.push_back(
-          inflateOnce(dt, detail::labelCells(dt, seen.get()), seen.get(), &lines_per_cell, seen,
-                      options));
+      tries.push_back(inflateOnce(
+          dt, detail::labelCells(dt, seen.get()), seen.get(), &lines_per_cell, seen, options));
     if (seen && !tries.back().cancelled &&
         std::none_of(tries.begin(), tries.end(), [](const Inflated& t) { return t.usable; }))
       tries.push_back(inflateOnce(dt, labels, nullptr, nullptr, seen, options));

@@ -39,7 +39,9 @@ class TriangleTree
 {
 public:
   TriangleTree(const double* xyz, const std::vector<std::array<std::uint32_t, 3>>& triangles)
-  : xyz_(xyz), triangles_(triangles), order_(triangles.size())
+  : xyz_(xyz)
+  , triangles_(triangles)
+  , order_(triangles.size())
   {
     for (std::uint32_t i = 0; i < order_.size(); ++i)
       order_[i] = i;
@@ -122,12 +124,11 @@ private:
       if (box.hi[a] - box.lo[a] > box.hi[axis] - box.lo[axis])
         axis = a;
     const std::uint32_t mid = first + (end - first) / 2;
-    std::nth_element(order_.begin() + first,
-                     order_.begin() + mid,
-                     order_.begin() + end,
-                     [&](std::uint32_t x, std::uint32_t y) {
-                       return centre(x, axis) < centre(y, axis);
-                     });
+    std::nth_element(
+        order_.begin() + first,
+        order_.begin() + mid,
+        order_.begin() + end,
+        [&](std::uint32_t x, std::uint32_t y) { return centre(x, axis) < centre(y, axis); });
     box.left = std::uint32_t(nodes_.size());
     nodes_.resize(nodes_.size() + 2);
     nodes_[at] = box;
@@ -224,9 +225,10 @@ cellsSeenThrough(const Delaunay3D& dt,
       if (dt.isInfinite(c) || stamp[c] == mark)
         return;
       stamp[c] = mark;
-      const double* t[4] = {
-          dt.point(dt.vertex(c, 0)), dt.point(dt.vertex(c, 1)), dt.point(dt.vertex(c, 2)),
-          dt.point(dt.vertex(c, 3))};
+      const double* t[4] = {dt.point(dt.vertex(c, 0)),
+                            dt.point(dt.vertex(c, 1)),
+                            dt.point(dt.vertex(c, 2)),
+                            dt.point(dt.vertex(c, 3))};
       bool holds_q = false;
       if (!openSegmentMeetsTetrahedron(dt.point(p), q, t, &holds_q))
         return;
@@ -271,9 +273,11 @@ linesCrossingMesh(const double* xyz,
       const std::array<std::uint32_t, 3>& f = triangles[t];
       if (f[0] == p || f[1] == p || f[2] == p)
         return false;
-      return openSegmentMeetsTriangle(
-          pp, q, xyz + 3 * std::size_t(f[0]), xyz + 3 * std::size_t(f[1]),
-          xyz + 3 * std::size_t(f[2]));
+      return openSegmentMeetsTriangle(pp,
+                                      q,
+                                      xyz + 3 * std::size_t(f[0]),
+                                      xyz + 3 * std::size_t(f[1]),
+                                      xyz + 3 * std::size_t(f[2]));
     });
     if (crosses)
       crossing.push_back(std::uint32_t(li));

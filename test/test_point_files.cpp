@@ -328,8 +328,9 @@ TEST(PcdReader, ViewpointFieldsAndLine)
   EXPECT_EQ(q.viewpoints[0], 0.0); // makeCloud's filler: (i + j) % 100
   EXPECT_EQ(q.viewpoints[3], 1.0);
   // No viewpoint fields, no VIEWPOINT line: neither is claimed.
-  const PointSet r = parsed(parsePcd, "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
-                                       "WIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
+  const PointSet r = parsed(parsePcd,
+                            "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+                            "WIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
   EXPECT_TRUE(r.viewpoints.empty());
   EXPECT_FALSE(r.has_sensor_origin);
 }

@@ -96,7 +96,7 @@ referenceMeetsTetrahedron(const std::array<V, 4>& t, const V& p, const V& q)
       continue;
     }
     const Frac root = slope > 0 ? Frac{-a[i], slope} : Frac{a[i], -slope}; // a + t slope = 0
-    if (slope > 0) { // t >= root
+    if (slope > 0) {                                                       // t >= root
       if (less(lo, root) || (!less(root, lo) && !lo_closed)) {
         lo = root;
         lo_closed = true;
@@ -222,7 +222,8 @@ TEST(SightLines, SegmentAndTetrahedronAgreeWithExactFractions)
       dt[i] = toDouble(t[i]);
     const double* const tp[4] = {dt[0].data(), dt[1].data(), dt[2].data(), dt[3].data()};
     bool holds = false;
-    const bool got = pcl_gamma::detail::openSegmentMeetsTetrahedron(dp.data(), dq.data(), tp, &holds);
+    const bool got =
+        pcl_gamma::detail::openSegmentMeetsTetrahedron(dp.data(), dq.data(), tp, &holds);
     const std::array<I, 4> bq = barycentric(t, q);
     const bool holds_want = bq[0] >= 0 && bq[1] >= 0 && bq[2] >= 0 && bq[3] >= 0;
     disagreements += (got != want) + (holds != holds_want);
@@ -231,8 +232,8 @@ TEST(SightLines, SegmentAndTetrahedronAgreeWithExactFractions)
       ADD_FAILURE() << "tetrahedron (" << t[0][0] << "," << t[0][1] << "," << t[0][2] << ") ("
                     << t[1][0] << "," << t[1][1] << "," << t[1][2] << ") (" << t[2][0] << ","
                     << t[2][1] << "," << t[2][2] << ") (" << t[3][0] << "," << t[3][1] << ","
-                    << t[3][2] << "), p (" << p[0] << "," << p[1] << "," << p[2] << "), q ("
-                    << q[0] << "," << q[1] << "," << q[2] << "): reference " << want;
+                    << t[3][2] << "), p (" << p[0] << "," << p[1] << "," << p[2] << "), q (" << q[0]
+                    << "," << q[1] << "," << q[2] << "): reference " << want;
   }
   EXPECT_EQ(disagreements, 0);
   // Both answers are common: the comparison means something.
@@ -256,7 +257,8 @@ TEST(SightLines, SegmentAndTriangleAgreeWithExactFractions)
     if ((n[0] == 0 && n[1] == 0 && n[2] == 0) || p == q)
       continue;
     if (tried % 4 == 0) { // put the segment in the triangle's plane
-      q = {p[0] + (b[0] - a[0]) * 3 - (c[0] - a[0]), p[1] + (b[1] - a[1]) * 3 - (c[1] - a[1]),
+      q = {p[0] + (b[0] - a[0]) * 3 - (c[0] - a[0]),
+           p[1] + (b[1] - a[1]) * 3 - (c[1] - a[1]),
            p[2] + (b[2] - a[2]) * 3 - (c[2] - a[2])};
       p = {a[0] + (b[0] - a[0]) * coord(rng) + (c[0] - a[0]) * coord(rng),
            a[1] + (b[1] - a[1]) * coord(rng) + (c[1] - a[1]) * coord(rng),
@@ -349,12 +351,14 @@ scan(const std::vector<Ball>& balls,
     double a[3] = {1, 0, 0};
     if (std::fabs(axis[0]) > 0.9)
       a[0] = 0, a[1] = 1;
-    double b1[3] = {axis[1] * a[2] - axis[2] * a[1], axis[2] * a[0] - axis[0] * a[2],
+    double b1[3] = {axis[1] * a[2] - axis[2] * a[1],
+                    axis[2] * a[0] - axis[0] * a[2],
                     axis[0] * a[1] - axis[1] * a[0]};
     const double nb = std::sqrt(b1[0] * b1[0] + b1[1] * b1[1] + b1[2] * b1[2]);
     for (double& x : b1)
       x /= nb;
-    const double b2[3] = {axis[1] * b1[2] - axis[2] * b1[1], axis[2] * b1[0] - axis[0] * b1[2],
+    const double b2[3] = {axis[1] * b1[2] - axis[2] * b1[1],
+                          axis[2] * b1[0] - axis[0] * b1[2],
                           axis[0] * b1[1] - axis[1] * b1[0]};
     const double cos_max = std::cos(std::asin(std::min(1.0, 2.4 / dist)));
     for (int k = 0; k < rays; ++k) {
@@ -423,7 +427,8 @@ meshBothWays(const std::vector<double>& xyz, const std::vector<double>& viewpoin
     EXPECT_TRUE(r.status.complete()) << r.status.message;
     std::string why;
     EXPECT_TRUE(pcl_gamma_test::isHamiltonPolyhedron(xyz, vertices, trianglesOf(r), &why)) << why;
-    const std::vector<std::uint32_t> crossed = pcl_gamma_test::countCrossed(xyz, viewpoints, trianglesOf(r));
+    const std::vector<std::uint32_t> crossed =
+        pcl_gamma_test::countCrossed(xyz, viewpoints, trianglesOf(r));
     if (with) {
       m.lines = r.status.lines_of_sight;
       m.crossed_with = crossed.size();
@@ -552,7 +557,8 @@ const std::vector<double> kStanfordView = {0.0, 0.11, 100.0};
 
 TEST(SightLines, RealScanBunny)
 {
-  const std::vector<double> xyz = readPoints(std::string(PCL_GAMMA_TEST_DATA_DIR) + "/bunny.pcd.xyz");
+  const std::vector<double> xyz =
+      readPoints(std::string(PCL_GAMMA_TEST_DATA_DIR) + "/bunny.pcd.xyz");
   ASSERT_EQ(xyz.size(), 3u * 397u);
   const Measured m = meshBothWays(xyz, kStanfordView);
   EXPECT_EQ(m.lines, 397u);
@@ -581,7 +587,8 @@ TEST(SightLines, RealScanBun000)
   const pcl_gamma::Reconstruction tilted = pcl_gamma::reconstruct(xyz.data(), n, options);
   ASSERT_TRUE(tilted.status.complete()) << tilted.status.message;
   EXPECT_TRUE(tilted.status.lines_crossing.empty()) << tilted.status.lines_crossing.size();
-  EXPECT_TRUE(pcl_gamma_test::countCrossed(xyz, options.viewpoints, trianglesOf(tilted), 50).empty());
+  EXPECT_TRUE(
+      pcl_gamma_test::countCrossed(xyz, options.viewpoints, trianglesOf(tilted), 50).empty());
 
   options.viewpoints = kStanfordView;
   const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(xyz.data(), n, options);
@@ -592,7 +599,8 @@ TEST(SightLines, RealScanBun000)
       << why;
   // Every 50th line, counted by this test, against the status.
   const std::size_t every = 50;
-  const std::vector<std::uint32_t> crossed = pcl_gamma_test::countCrossed(xyz, kStanfordView, trianglesOf(r), every);
+  const std::vector<std::uint32_t> crossed =
+      pcl_gamma_test::countCrossed(xyz, kStanfordView, trianglesOf(r), every);
   std::vector<std::uint32_t> sampled;
   for (const std::uint32_t i : r.status.lines_crossing)
     if (i % every == 0)

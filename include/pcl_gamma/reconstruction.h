@@ -92,7 +92,7 @@ struct ReconstructionStatus
   bool inflated = false;
   std::size_t inflation_reached = 0; ///< points the inflation reached (when it ran)
   std::size_t unfold_flips = 0;      ///< edges flipped after the inflation
-  std::size_t lines_of_sight = 0; ///< lines of sight used (points with a viewpoint)
+  std::size_t lines_of_sight = 0;    ///< lines of sight used (points with a viewpoint)
   /** Indices (into the given points) of the points whose line of sight
    * crosses the mesh (meets a triangle not incident to the point). */
   std::vector<std::uint32_t> lines_crossing;
