@@ -445,44 +445,48 @@ meshBothWays(const std::vector<double>& xyz, const std::vector<double>& viewpoin
   return m;
 }
 
-TEST(SightLines, SixViewScanIsMeshedWithoutCrossingItsLines)
+/** Scans the arc of balls from \a eyes (hits with |cos| up to \a max_cos),
+ * meshes it both ways, and checks that at most 0.1 % of its lines cross the
+ * mesh made with them, and, when \a must_differ, that more cross without
+ * them (so that the check is not void). */
+void
+expectLinesKept(const std::vector<std::array<double, 3>>& eyes,
+                int rays,
+                double max_cos,
+                std::size_t min_points,
+                bool must_differ)
 {
   std::vector<double> xyz, vp;
-  const double d = 8.0;
-  scan(arcOfBalls(),
-       {{{d, 0, 0}}, {{-d, 0, 0}}, {{0, d, 0}}, {{0, -d, 0}}, {{0, 0, d}}, {{0, 0, -d}}},
-       1300,
-       0.0,
-       1.0,
-       xyz,
-       vp);
-  ASSERT_GT(xyz.size() / 3, 1500u);
+  scan(arcOfBalls(), eyes, rays, 0.0, max_cos, xyz, vp);
+  ASSERT_GT(xyz.size() / 3, min_points);
   const Measured m = meshBothWays(xyz, vp);
   EXPECT_EQ(m.lines, xyz.size() / 3);
   EXPECT_LE(m.crossed_with * 1000, m.lines) << "no more than 0.1 % of the lines may cross";
+  if (must_differ) {
+    EXPECT_GT(m.crossed_without, m.crossed_with);
+  }
+}
+
+TEST(SightLines, SixViewScanIsMeshedWithoutCrossingItsLines)
+{
+  const double d = 8.0;
+  expectLinesKept({{{d, 0, 0}}, {{-d, 0, 0}}, {{0, d, 0}}, {{0, -d, 0}}, {{0, 0, d}}, {{0, 0, -d}}},
+                  1300,
+                  1.0,
+                  1500,
+                  false);
 }
 
 TEST(SightLines, SingleViewIntoTheConcavity)
 {
-  std::vector<double> xyz, vp;
-  scan(arcOfBalls(), {{{0.0, 7.0, 2.0}}}, 6000, 0.0, 1.0, xyz, vp);
-  ASSERT_GT(xyz.size() / 3, 1000u);
-  const Measured m = meshBothWays(xyz, vp);
-  EXPECT_LE(m.crossed_with * 1000, m.lines);
-  // Without its lines of sight the mesh crosses them: the test is not void.
-  EXPECT_GT(m.crossed_without, m.crossed_with);
+  expectLinesKept({{{0.0, 7.0, 2.0}}}, 6000, 1.0, 1000, true);
 }
 
 TEST(SightLines, GrazingViewOnly)
 {
   // Only the hits within 70 degrees of grazing: the silhouettes and the
   // concavity's walls, the hardest lines to keep.
-  std::vector<double> xyz, vp;
-  scan(arcOfBalls(), {{{0.0, 7.0, 2.0}}, {{7.0, 0.0, -1.0}}}, 20000, 0.0, 0.35, xyz, vp);
-  ASSERT_GT(xyz.size() / 3, 800u);
-  const Measured m = meshBothWays(xyz, vp);
-  EXPECT_LE(m.crossed_with * 1000, m.lines);
-  EXPECT_GT(m.crossed_without, m.crossed_with);
+  expectLinesKept({{{0.0, 7.0, 2.0}}, {{7.0, 0.0, -1.0}}}, 20000, 0.35, 800, true);
 }
 
 TEST(SightLines, ViewpointsThatCannotBeUsedAreBadInput)
