@@ -633,7 +633,7 @@ Constrictor::carveSeenSets()
  * touch the surface, each removed at once where the result stays a Hamilton
  * polyhedron, the groups with the largest \a rank first. */
 void
-Constrictor::carveGroups(const std::vector<char>& outside, const std::vector<double>& ratio)
+Constrictor::carveGroups(const std::vector<char>& outside, const std::vector<double>& rank)
 {
   const std::uint32_t nc = static_cast<std::uint32_t>(dt_.numCells());
   // Groups that touch the surface, found by a flood through faces.
@@ -646,7 +646,7 @@ Constrictor::carveGroups(const std::vector<char>& outside, const std::vector<dou
     grouped[c] = 1;
     double top = 0.0;
     for (std::size_t k = 0; k < group.size(); ++k) {
-      top = std::max(top, ratio[group[k]]);
+      top = std::max(top, rank[group[k]]);
       for (int i = 0; i < 4; ++i) {
         const std::uint32_t n = dt_.neighbor(group[k], i);
         if (!state_[n].removed && outside[n] && !grouped[n]) {

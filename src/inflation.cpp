@@ -69,10 +69,11 @@ public:
   Inflation
   run()
   {
-    // The seed: the largest circumsphere among the cells labelled inside.
+    // The seed: the largest circumsphere among the cells labelled inside
+    // (that no line of sight meets).
     std::uint32_t seed = Delaunay3D::kNone;
     for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
-      if (labels_.inside[c] && !dt_.isInfinite(c) &&
+      if (labels_.inside[c] && !dt_.isInfinite(c) && !isSeen(c) &&
           (seed == Delaunay3D::kNone || labels_.radius[c] > labels_.radius[seed]))
         seed = c;
     if (seed == Delaunay3D::kNone)
