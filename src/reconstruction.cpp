@@ -185,7 +185,9 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
     for (Inflated& t : tries) {
       if (t.cancelled) {
         status.code = ReconstructionStatus::Code::Cancelled;
-        status.message = "cancelled by the progress callback";
+        status.message = t.result.status == ConstrictionResult::Status::Cancelled
+                             ? t.result.message
+                             : "cancelled by the progress callback";
         return out;
       }
       status.inflation_reached = std::max(status.inflation_reached, t.reached);
