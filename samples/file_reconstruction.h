@@ -24,9 +24,8 @@ struct FileReconstruction
 {
   pcl_gamma::ReconstructionStatus status;
   std::size_t skipped_nonfinite = 0;
-  std::vector<std::size_t> inside; ///< file indices of points left inside
-  std::vector<std::size_t>
-      crossing; ///< file indices of points whose line of sight crosses the mesh
+  std::vector<std::size_t> inside;   ///< file indices of points left inside
+  std::vector<std::size_t> crossing; ///< file indices of points whose line of sight crosses
   /** Vertices: the points the triangles use, in file order, in the file's
    * precision (non-finite points, later duplicates and points left inside are
    * not vertices). Empty unless the status is Complete or Locked. */
