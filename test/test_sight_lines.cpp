@@ -538,6 +538,70 @@ TEST(SightLines, PerPointViewpointsMayBeMissing)
   EXPECT_EQ(r.status.lines_of_sight, n - (n + 2) / 3);
 }
 
+// Random clouds with random viewpoints outside them, and a lattice seen along
+// its own rows (lines through other points and along edges exactly): every
+// result is a Hamilton polyhedron whose status lists the crossing lines this
+// test finds (on the lattice, where segments lie in triangles' planes, the
+// test counts those as crossing, so its count is an upper bound there).
+TEST(SightLines, RandomAndDegenerateScansStayConsistent)
+{
+  std::mt19937 rng(21);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (int trial = 0; trial < 12; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const std::size_t n = 60 + 40 * std::size_t(trial);
+    std::vector<double> xyz, vp;
+    for (std::size_t i = 0; i < n; ++i) {
+      double p[3] = {g(rng), g(rng), 0.5 * g(rng)}, d[3] = {g(rng), g(rng), g(rng)};
+      const double norm = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      for (int k = 0; k < 3; ++k) {
+        xyz.push_back(p[k]);
+        vp.push_back(20.0 * d[k] / norm);
+      }
+    }
+    pcl_gamma::ReconstructionOptions options;
+    options.viewpoints = vp;
+    const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(xyz.data(), n, options);
+    if (r.status.code == pcl_gamma::ReconstructionStatus::Code::BadInput) {
+      // A random viewpoint can fall inside the hull only if the cloud is
+      // wider than 20: never here.
+      ADD_FAILURE() << r.status.message;
+      continue;
+    }
+    ASSERT_TRUE(r.status.complete()) << r.status.message;
+    std::string why;
+    EXPECT_TRUE(pcl_gamma_test::isHamiltonPolyhedron(
+        xyz, pcl_gamma_test::distinctPoints(xyz), trianglesOf(r), &why))
+        << why;
+    EXPECT_EQ(r.status.lines_crossing, pcl_gamma_test::countCrossed(xyz, vp, trianglesOf(r)));
+  }
+  std::vector<double> lattice;
+  for (int x = 0; x < 5; ++x)
+    for (int y = 0; y < 5; ++y)
+      for (int z = 0; z < 5; ++z)
+        lattice.insert(lattice.end(), {double(x), double(y), double(z)});
+  for (const std::vector<double>& view :
+       {std::vector<double>{2.0, 2.0, 100.0}, std::vector<double>{0.0, 0.0, -50.0}}) {
+    pcl_gamma::ReconstructionOptions options;
+    options.viewpoints = view;
+    const pcl_gamma::Reconstruction r = pcl_gamma::reconstruct(lattice.data(), 125, options);
+    ASSERT_TRUE(r.status.complete()) << r.status.message;
+    std::string why;
+    EXPECT_TRUE(pcl_gamma_test::isHamiltonPolyhedron(
+        lattice, pcl_gamma_test::distinctPoints(lattice), trianglesOf(r), &why))
+        << why;
+    const std::vector<std::uint32_t> upper =
+        pcl_gamma_test::countCrossed(lattice, view, trianglesOf(r));
+    EXPECT_TRUE(std::includes(upper.begin(),
+                              upper.end(),
+                              r.status.lines_crossing.begin(),
+                              r.status.lines_crossing.end()));
+    // The lines of the points under others pass through those points: at
+    // least one crosses whatever the mesh.
+    EXPECT_FALSE(r.status.lines_crossing.empty());
+  }
+}
+
 /** Points of an xyz file, or empty. */
 std::vector<double>
 readPoints(const std::string& path)
