@@ -84,8 +84,9 @@ struct Options
   bool refine = true;
   bool inflate = true;
   bool unfold = true;
-  bool use_viewpoints = true; ///< the file's vp_x, vp_y, vp_z fields
-  std::string viewpoint;      ///< "X,Y,Z", "sensor" or empty
+  bool use_viewpoints = true;    ///< the file's vp_x, vp_y, vp_z fields
+  bool sensor_viewpoint = false; ///< --viewpoint sensor
+  std::vector<double> viewpoint; ///< --viewpoint X,Y,Z (3 values) or empty
 };
 
 /** "X,Y,Z" as three finite numbers. */
@@ -177,9 +178,10 @@ parse(int argc, char** argv, Options& o)
     else if (a == "--viewpoint") {
       const char* v = value();
       double xyz[3];
-      if (!v || (std::string(v) != "sensor" && !parseTriple(v, xyz)))
+      o.sensor_viewpoint = v && std::string(v) == "sensor";
+      if (!v || (!o.sensor_viewpoint && !parseTriple(v, xyz)))
         return usageError("--viewpoint needs X,Y,Z (three finite numbers) or 'sensor'");
-      o.viewpoint = v;
+      o.viewpoint.assign(xyz, xyz + (o.sensor_viewpoint ? 0 : 3));
     }
     else if (a == "--ascii")
       o.ply_ascii = true;
@@ -311,7 +313,7 @@ main(int argc, char** argv)
   options.refine = o.refine;
   options.inflate = o.inflate;
   options.unfold = o.unfold;
-  if (o.viewpoint == "sensor") {
+  if (o.sensor_viewpoint) {
     if (!points.has_sensor_origin) {
       std::fprintf(stderr,
                    "pcl_gamma_reconstruct: --viewpoint sensor: %s has no VIEWPOINT line\n",
@@ -320,10 +322,8 @@ main(int argc, char** argv)
     }
     options.viewpoints.assign(points.sensor_origin, points.sensor_origin + 3);
   }
-  else if (!o.viewpoint.empty()) {
-    options.viewpoints.resize(3);
-    parseTriple(o.viewpoint, options.viewpoints.data());
-  }
+  else if (!o.viewpoint.empty())
+    options.viewpoints = o.viewpoint;
   else if (o.use_viewpoints)
     options.viewpoints = points.viewpoints;
   if (o.progress)

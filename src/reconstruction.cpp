@@ -35,25 +35,6 @@ finish(Reconstruction& out, ConstrictionResult r)
   out.volume = r.volume;
 }
 
-/** The points whose line of sight crosses \a triangles, counted on the
- * triangles themselves (so also after the γ(c) augmentation). */
-std::vector<std::uint32_t>
-crossingLines(const Delaunay3D& dt,
-              const double* xyz,
-              const std::vector<std::array<std::uint32_t, 3>>& triangles,
-              const std::vector<detail::SightLine>& lines)
-{
-  std::vector<std::uint32_t> crossing;
-  if (lines.empty() || triangles.empty())
-    return crossing;
-  std::vector<std::uint32_t> representative(dt.numPoints());
-  for (std::uint32_t v = 0; v < dt.numPoints(); ++v)
-    representative[v] = dt.representative(v);
-  for (const std::uint32_t k : detail::linesCrossingMesh(xyz, triangles, lines, representative))
-    crossing.push_back(lines[k].point);
-  return crossing;
-}
-
 /** What one inflation gave. */
 struct Inflated
 {
@@ -67,13 +48,15 @@ struct Inflated
 /** DESIGN §1.2b: the labelled inside grown as a ball, unfolded, and its
  * boundary checked whole. \a seen (or null) is kept out of the growth where
  * every vertex can still be reached, and out of the unfolding; \a seen_all
- * goes first in the carving from the grown solid. */
+ * goes first in the carving from the grown solid; \a lines are counted on
+ * the result. */
 Inflated
 inflateOnce(const Delaunay3D& dt,
             const detail::CellLabels& labels,
             const std::vector<char>* seen,
             const std::vector<std::uint32_t>* lines_per_cell,
             const std::shared_ptr<std::vector<char>>& seen_all,
+            const std::vector<detail::SightLine>& lines,
             const ReconstructionOptions& options)
 {
   Inflated out;
@@ -102,6 +85,8 @@ inflateOnce(const Delaunay3D& dt,
   out.result = constrict(dt, from_solid);
   out.cancelled = out.result.status == ConstrictionResult::Status::Cancelled;
   out.usable = out.result.complete() && detail::isClosedSphere(out.result.triangles, nullptr);
+  if (out.usable)
+    out.crossing = detail::linesCrossingMesh(dt, out.result.triangles, lines);
   return out;
 }
 
@@ -174,13 +159,20 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
     // the growth without them, which the carving from it then cleans.
     const detail::CellLabels labels = detail::labelCells(dt);
     std::vector<Inflated> tries;
-    tries.push_back(inflateOnce(dt, labels, seen.get(), &lines_per_cell, seen, options));
-    if (seen && !tries.back().cancelled)
-      tries.push_back(inflateOnce(
-          dt, detail::labelCells(dt, seen.get()), seen.get(), &lines_per_cell, seen, options));
+    tries.push_back(inflateOnce(dt, labels, seen.get(), &lines_per_cell, seen, lines, options));
+    // A first mesh that no line crosses cannot be beaten: ties keep it.
+    const bool crossed = !tries.back().usable || !tries.back().crossing.empty();
+    if (seen && !tries.back().cancelled && crossed)
+      tries.push_back(inflateOnce(dt,
+                                  detail::labelCells(dt, seen.get()),
+                                  seen.get(),
+                                  &lines_per_cell,
+                                  seen,
+                                  lines,
+                                  options));
     if (seen && !tries.back().cancelled &&
         std::none_of(tries.begin(), tries.end(), [](const Inflated& t) { return t.usable; }))
-      tries.push_back(inflateOnce(dt, labels, nullptr, nullptr, seen, options));
+      tries.push_back(inflateOnce(dt, labels, nullptr, nullptr, seen, lines, options));
     Inflated* best = nullptr;
     for (Inflated& t : tries) {
       if (t.cancelled) {
@@ -193,7 +185,6 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
       status.inflation_reached = std::max(status.inflation_reached, t.reached);
       if (!t.usable)
         continue;
-      t.crossing = crossingLines(dt, xyz, t.result.triangles, lines);
       if (!best || t.crossing.size() < best->crossing.size())
         best = &t;
     }
@@ -241,7 +232,7 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
     return out;
   }
   finish(out, std::move(r));
-  status.lines_crossing = crossingLines(dt, xyz, out.triangles, lines);
+  status.lines_crossing = detail::linesCrossingMesh(dt, out.triangles, lines);
   return out;
 }
 

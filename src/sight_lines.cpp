@@ -258,29 +258,26 @@ cellsSeenThrough(const Delaunay3D& dt,
 }
 
 std::vector<std::uint32_t>
-linesCrossingMesh(const double* xyz,
+linesCrossingMesh(const Delaunay3D& dt,
                   const std::vector<std::array<std::uint32_t, 3>>& triangles,
-                  const std::vector<SightLine>& lines,
-                  const std::vector<std::uint32_t>& representative)
+                  const std::vector<SightLine>& lines)
 {
   std::vector<std::uint32_t> crossing;
-  const TriangleTree tree(xyz, triangles);
-  for (std::size_t li = 0; li < lines.size(); ++li) {
-    const std::uint32_t p = representative[lines[li].point];
-    const double* pp = xyz + 3 * std::size_t(p);
-    const double* q = lines[li].viewpoint.data();
-    const bool crosses = tree.anyNear(pp, q, [&](std::uint32_t t) {
+  if (lines.empty() || triangles.empty())
+    return crossing;
+  const TriangleTree tree(dt.point(0), triangles);
+  for (const SightLine& line : lines) {
+    const std::uint32_t p = dt.representative(line.point);
+    const double* q = line.viewpoint.data();
+    const bool crosses = tree.anyNear(dt.point(p), q, [&](std::uint32_t t) {
       const std::array<std::uint32_t, 3>& f = triangles[t];
       if (f[0] == p || f[1] == p || f[2] == p)
         return false;
-      return openSegmentMeetsTriangle(pp,
-                                      q,
-                                      xyz + 3 * std::size_t(f[0]),
-                                      xyz + 3 * std::size_t(f[1]),
-                                      xyz + 3 * std::size_t(f[2]));
+      return openSegmentMeetsTriangle(
+          dt.point(p), q, dt.point(f[0]), dt.point(f[1]), dt.point(f[2]));
     });
     if (crosses)
-      crossing.push_back(std::uint32_t(li));
+      crossing.push_back(line.point);
   }
   return crossing;
 }

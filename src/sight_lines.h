@@ -53,16 +53,14 @@ cellsSeenThrough(const Delaunay3D& dt,
                  std::string& error,
                  std::vector<std::uint32_t>* lines_per_cell = nullptr);
 
-/** The lines (indices into \a lines) whose open segment meets a triangle of
- * the mesh that is not incident to the line's point. Points are \a xyz
- * (input indices, as the triangles use them); \a representative maps a
- * line's point to the vertex that stands for it. Exact; an AABB tree keeps
- * it near O(lines log triangles). */
+/** The points of \a lines (input indices) whose open segment meets a triangle
+ * of the mesh (input indices, duplicates by their representative) that is
+ * not incident to the line's point. Exact; an AABB tree keeps it near
+ * O(lines log triangles). */
 std::vector<std::uint32_t>
-linesCrossingMesh(const double* xyz,
+linesCrossingMesh(const Delaunay3D& dt,
                   const std::vector<std::array<std::uint32_t, 3>>& triangles,
-                  const std::vector<SightLine>& lines,
-                  const std::vector<std::uint32_t>& representative);
+                  const std::vector<SightLine>& lines);
 
 } // namespace detail
 } // namespace pcl_gamma
