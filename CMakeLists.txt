@@ -26,6 +26,7 @@ include(GNUInstallDirs)
 find_package(Boost 1.71 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io surface)
+find_package(Threads REQUIRED) # src/parallel.h
 
 set(PCL_GAMMA_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(PCL_GAMMA_WERROR)
@@ -47,6 +48,7 @@ add_library(pcl_gamma SHARED
   src/lens_predicate.cpp
   src/spatial_sort.cpp
   src/delaunay3d.cpp
+  src/delaunay3d_order.cpp
   src/delaunay3d_queries.cpp
   src/delaunay2d.cpp
   src/delaunay2d_queries.cpp
@@ -78,7 +80,7 @@ add_library(pcl_gamma::pcl_gamma ALIAS pcl_gamma)
 target_include_directories(pcl_gamma PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(pcl_gamma PRIVATE Boost::headers PUBLIC ${PCL_LIBRARIES})
+target_link_libraries(pcl_gamma PRIVATE Boost::headers Threads::Threads PUBLIC ${PCL_LIBRARIES})
 target_include_directories(pcl_gamma SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_compile_options(pcl_gamma PRIVATE ${PCL_GAMMA_WARNINGS})
 # The filters' error bounds assume every operation is rounded on its own: a

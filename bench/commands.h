@@ -37,4 +37,9 @@ runScan(int argc, char** argv);
 int
 runPlanar(int argc, char** argv);
 
+/** \brief `pcl_gamma_bench afsr POINTS.xyz [OUT.ply]`: CGAL's advancing
+ * front as a whole program (read, reconstruct, write a binary PLY). */
+int
+runAfsr(int argc, char** argv);
+
 } // namespace pcl_gamma_bench

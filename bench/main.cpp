@@ -107,7 +107,11 @@ const char* const kUsage =
     "      polygon, simple by the test suite's validator); with --concave-hull\n"
     "      also pcl::ConcaveHull with alpha = F (default 3) times the mean\n"
     "      nearest-neighbour distance (seconds, polygons, points on them, simple).\n"
-    "      Runs alternate between the tools; --only runs just the tools listed.\n";
+    "      Runs alternate between the tools; --only runs just the tools listed.\n"
+    "  pcl_gamma_bench afsr POINTS.xyz [OUT.ply]\n"
+    "      CGAL's advancing front as a whole program, the peer of\n"
+    "      pcl_gamma_reconstruct: read, reconstruct, write a binary PLY; one\n"
+    "      JSON line (seconds of the reconstruction, seconds_total).\n";
 
 int
 fail(const std::string& message)
@@ -568,6 +572,8 @@ main(int argc, char** argv)
       return pcl_gamma_bench::runScan(argc, argv);
     if (command == "planar")
       return pcl_gamma_bench::runPlanar(argc, argv);
+    if (command == "afsr")
+      return pcl_gamma_bench::runAfsr(argc, argv);
     if (command == "--help" || command == "-h" || command == "help") {
       std::fputs(kUsage, stdout);
       return 0;

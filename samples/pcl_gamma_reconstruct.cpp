@@ -76,6 +76,8 @@ const char* const kUsage =
     "                        0-based indices of INPUT's points (3 for a triangle,\n"
     "                        2 for an edge of a polygon), '#' comments\n"
     "  --ascii               write PLY as text instead of binary little-endian\n"
+    "  --threads N, -j N     threads to use (default 0: one per hardware thread);\n"
+    "                        the mesh does not depend on it\n"
     "  --stats FILE.json     write the statistics as one JSON object\n"
     "  --progress            stage and percent on stderr (default when a terminal)\n"
     "  --quiet               no summary, no warnings (errors are still printed)\n"
@@ -102,6 +104,7 @@ struct Options
   std::vector<double> viewpoint; ///< --viewpoint X,Y,Z (3 values) or empty
   pcl_gamma::Dimension dimension = pcl_gamma::Dimension::Automatic;
   std::string constraints; ///< --constraints FILE
+  unsigned threads = 0;    ///< --threads N (0: all)
 };
 
 /** "X,Y,Z" as three finite numbers. */
@@ -176,6 +179,14 @@ parse(int argc, char** argv, Options& o)
       const char* v = value();
       if (!v || !parseDouble(v, o.augment_step) || !(o.augment_step > 0.0 && o.augment_step <= 1.0))
         return usageError("--augment-step needs a number in (0, 1]");
+    }
+    else if (a == "--threads" || a == "-j") {
+      const char* v = value();
+      char* end = nullptr;
+      const long t = v ? std::strtol(v, &end, 10) : -1;
+      if (!v || end == v || *end != '\0' || t < 0 || t > 4096)
+        return usageError(a + " needs a whole number of threads in [0, 4096] (0: all)");
+      o.threads = unsigned(t);
     }
     else if (a == "--rule") {
       const char* v = value();
@@ -387,6 +398,7 @@ main(int argc, char** argv)
   options.refine = o.refine;
   options.inflate = o.inflate;
   options.unfold = o.unfold;
+  options.threads = o.threads;
   if (o.sensor_viewpoint) {
     if (!points.has_sensor_origin) {
       std::fprintf(stderr,

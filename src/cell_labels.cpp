@@ -5,6 +5,7 @@
 #include "cell_labels.h"
 
 #include "face_sphere.h"
+#include "parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -105,7 +106,7 @@ private:
 } // namespace
 
 CellLabels
-labelCells(const Delaunay3D& dt, const std::vector<char>* seen)
+labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads)
 {
   const std::size_t nc = dt.numCells(), np = dt.numPoints();
   // At unit scale (a power of two, exact): the labels do not change when the
@@ -120,17 +121,20 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen)
     unit[i] = std::ldexp(dt.point(0)[i], -scale);
   auto point = [&](std::uint32_t v) { return &unit[3 * std::size_t(v)]; };
   std::vector<Sphere> sphere(nc);
-  for (std::uint32_t c = 0; c < nc; ++c) {
-    if (dt.isInfinite(c)) {
-      sphere[c].radius = std::numeric_limits<double>::infinity();
-      continue;
+  parallelFor(nc, threadCount(threads), [&](std::size_t begin, std::size_t end, unsigned) {
+    for (std::size_t c = begin; c < end; ++c) {
+      const auto cell = static_cast<std::uint32_t>(c);
+      if (dt.isInfinite(cell)) {
+        sphere[c].radius = std::numeric_limits<double>::infinity();
+        continue;
+      }
+      sphere[c].radius = cellCircumsphere(point(dt.vertex(cell, 0)),
+                                          point(dt.vertex(cell, 1)),
+                                          point(dt.vertex(cell, 2)),
+                                          point(dt.vertex(cell, 3)),
+                                          sphere[c].centre);
     }
-    sphere[c].radius = cellCircumsphere(point(dt.vertex(c, 0)),
-                                        point(dt.vertex(c, 1)),
-                                        point(dt.vertex(c, 2)),
-                                        point(dt.vertex(c, 3)),
-                                        sphere[c].centre);
-  }
+  });
 
   // The poles of each vertex. A hull vertex's first pole is at infinity
   // along the sum of its hull faces' area normals.

@@ -44,9 +44,11 @@ struct CellLabels
  * with confidence -cos of the angle between them at p. Cells flagged in
  * \a seen (seen through by a line of sight, sight_lines.h) are outside with
  * confidence 1 before anything else, and the flood starts from them too.
+ * \a threads (0: all) compute the circumspheres; the labels do not depend
+ * on it.
  */
 CellLabels
-labelCells(const Delaunay3D& dt, const std::vector<char>* seen = nullptr);
+labelCells(const Delaunay3D& dt, const std::vector<char>* seen = nullptr, unsigned threads = 1);
 
 } // namespace detail
 } // namespace pcl_gamma

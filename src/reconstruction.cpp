@@ -88,6 +88,7 @@ inflateOnce(const Delaunay3D& dt,
   if (options.unfold) {
     detail::FlipOptions fopt;
     fopt.forbidden = seen_all.get();
+    fopt.threads = options.threads;
     out.unfold_flips = detail::flipToUnfold(dt, grown.solid, fopt).flips;
   }
   ConstrictionOptions from_solid;
@@ -199,6 +200,9 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
   Delaunay3D dt;
   Clock::time_point t0 = Clock::now();
   const bool built = dt.build(xyz, n);
+  if (built)
+    dt.sortCells(
+        options.threads); // the later stages walk from cell to neighbour: keep those in cache
   status.seconds_delaunay = std::chrono::duration<double>(Clock::now() - t0).count();
   status.duplicates_merged = dt.status().duplicates;
   status.unique_points = built ? dt.numVertices() : 0;
@@ -237,7 +241,7 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
     // first; neither is better everywhere, so the mesh that fewer lines
     // cross is kept (the first on a tie). If neither reaches every point,
     // the growth without them, which the carving from it then cleans.
-    const detail::CellLabels labels = detail::labelCells(dt);
+    const detail::CellLabels labels = detail::labelCells(dt, nullptr, options.threads);
     std::vector<Inflated> tries;
     tries.push_back(
         inflateOnce(dt, labels, seen.get(), &lines_per_cell, seen, lines, constraints, options));
@@ -245,7 +249,7 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
     const bool crossed = !tries.back().usable || !tries.back().crossing.empty();
     if (seen && !tries.back().cancelled && crossed)
       tries.push_back(inflateOnce(dt,
-                                  detail::labelCells(dt, seen.get()),
+                                  detail::labelCells(dt, seen.get(), options.threads),
                                   seen.get(),
                                   &lines_per_cell,
                                   seen,

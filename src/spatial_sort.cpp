@@ -4,6 +4,8 @@
  */
 #include "spatial_sort.h"
 
+#include "parallel.h"
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -147,11 +149,14 @@ brioOrder(std::vector<std::pair<std::uint64_t, std::uint32_t>>& keyed, std::uint
 
 } // namespace
 
-std::vector<std::uint32_t>
-brioHilbertOrder(const double* xyz, std::size_t n, std::uint64_t seed)
+namespace
 {
-  if (n == 0)
-    return {};
+
+/** Each point's key on the 3D Hilbert curve over the bounding box, with its
+ * index. */
+std::vector<std::pair<std::uint64_t, std::uint32_t>>
+hilbertKeyed(const double* xyz, std::size_t n, unsigned threads = 1)
+{
   double lo[3], hi[3];
   for (int j = 0; j < 3; ++j)
     lo[j] = hi[j] = xyz[j];
@@ -167,15 +172,43 @@ brioHilbertOrder(const double* xyz, std::size_t n, std::uint64_t seed)
   const double scale = extent > 0.0 && std::isfinite(extent) ? 2097151.0 / extent : 0.0;
 
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t q[3];
-    for (int j = 0; j < 3; ++j) {
-      const double s = (xyz[3 * i + j] - lo[j]) * scale;
-      q[j] = s > 0.0 ? static_cast<std::uint32_t>(std::min(s, 2097151.0)) : 0u;
+  parallelFor(n, threads, [&](std::size_t begin, std::size_t end, unsigned) {
+    for (std::size_t i = begin; i < end; ++i) {
+      std::uint32_t q[3];
+      for (int j = 0; j < 3; ++j) {
+        const double s = (xyz[3 * i + j] - lo[j]) * scale;
+        q[j] = s > 0.0 ? static_cast<std::uint32_t>(std::min(s, 2097151.0)) : 0u;
+      }
+      keyed[i] = {hilbertKey3(q[0], q[1], q[2]), static_cast<std::uint32_t>(i)};
     }
-    keyed[i] = {hilbertKey3(q[0], q[1], q[2]), static_cast<std::uint32_t>(i)};
-  }
+  });
+  return keyed;
+}
+
+} // namespace
+
+std::vector<std::uint32_t>
+brioHilbertOrder(const double* xyz, std::size_t n, std::uint64_t seed)
+{
+  if (n == 0)
+    return {};
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed = hilbertKeyed(xyz, n);
   return brioOrder(keyed, seed);
+}
+
+std::vector<std::uint32_t>
+hilbertOrder(const double* xyz, std::size_t n, unsigned threads)
+{
+  if (n == 0)
+    return {};
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed =
+      hilbertKeyed(xyz, n, threadCount(threads));
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> scratch(n);
+  radixSortByTopBits(keyed.data(), scratch.data(), n);
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t i = 0; i < n; ++i)
+    order[i] = keyed[i].second;
+  return order;
 }
 
 std::vector<std::uint32_t>

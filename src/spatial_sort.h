@@ -31,6 +31,12 @@ hilbertKey2(std::uint32_t x, std::uint32_t y);
 std::vector<std::uint32_t>
 brioHilbertOrder(const double* xyz, std::size_t n, std::uint64_t seed = 0x9e3779b97f4a7c15ull);
 
+/** The points along the 3D Hilbert curve over their bounding box (cells of
+ * 2^-10 of it; points in one cell keep their order, so equal points do).
+ * Indices into \a xyz; \a threads (0: all) compute the keys. */
+std::vector<std::uint32_t>
+hilbertOrder(const double* xyz, std::size_t n, unsigned threads = 1);
+
 /** The same for 2D points (x,y pairs), along the 2D Hilbert curve. */
 std::vector<std::uint32_t>
 brioHilbertOrder2d(const double* xy, std::size_t n, std::uint64_t seed = 0x9e3779b97f4a7c15ull);

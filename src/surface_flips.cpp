@@ -6,6 +6,7 @@
 
 #include "cell_faces.h"
 #include "face_sphere.h"
+#include "parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -67,26 +68,43 @@ public:
   {
     // A flip adds or removes a cell with exactly two faces on the boundary
     // (both holding the edge it flips): one pass over the cells finds every
-    // candidate without walking an edge ring.
+    // candidate without walking an edge ring. The pass only reads, so it is
+    // split over threads; the candidates are queued in cell order.
+    const unsigned threads = threadCount(options_.threads);
+    std::vector<std::vector<Candidate>> found(threads);
+    std::vector<std::size_t> counted(threads, 0);
+    parallelFor(dt_.numCells(), threads, [&](std::size_t begin, std::size_t end, unsigned t) {
+      for (std::size_t cell = begin; cell < end; ++cell) {
+        const auto c = static_cast<std::uint32_t>(cell);
+        if (dt_.isInfinite(c))
+          continue;
+        int faces[4], k = 0;
+        for (int i = 0; i < 4; ++i)
+          if (solid_[dt_.neighbor(c, i)] != solid_[c])
+            faces[k++] = i;
+        if (solid_[c])
+          counted[t] += std::size_t(k);
+        if (k != 2)
+          continue;
+        const int x = faces[0], y = faces[1]; // the edge is the other two vertices
+        int e[2], m = 0;
+        for (int i = 0; i < 4; ++i)
+          if (i != x && i != y)
+            e[m++] = i;
+        const std::uint32_t a = dt_.vertex(c, e[0]), b = dt_.vertex(c, e[1]);
+        Flip f;
+        const double drop = gain(a, b, c, f);
+        if (drop > 0.0)
+          found[t].push_back(Candidate{drop, std::min(a, b), std::max(a, b), c});
+      }
+    });
     std::size_t triangles = 0;
-    for (std::uint32_t c = 0; c < dt_.numCells(); ++c) {
-      if (dt_.isInfinite(c))
-        continue;
-      int faces[4], k = 0;
-      for (int i = 0; i < 4; ++i)
-        if (solid_[dt_.neighbor(c, i)] != solid_[c])
-          faces[k++] = i;
-      if (solid_[c])
-        triangles += std::size_t(k);
-      if (k != 2)
-        continue;
-      const int x = faces[0], y = faces[1]; // the edge is the other two vertices
-      int e[2], m = 0;
-      for (int i = 0; i < 4; ++i)
-        if (i != x && i != y)
-          e[m++] = i;
-      offer(dt_.vertex(c, e[0]), dt_.vertex(c, e[1]), c);
+    for (unsigned t = 0; t < threads; ++t) {
+      triangles += counted[t];
+      for (const Candidate& e : found[t])
+        heap_.push(e);
     }
+    found.clear();
     const std::size_t budget = options_.max_flips_per_triangle * triangles;
     while (!heap_.empty() && out_.flips < budget) {
       const Candidate e = heap_.top();

@@ -36,6 +36,8 @@ struct FlipOptions
   /** Per cell: never added by a flip (cells a line of sight went through,
    * sight_lines.h), or null. Flips that remove such a cell are made as any. */
   const std::vector<char>* forbidden = nullptr;
+  /** Threads for the first pass over the cells (0: all). */
+  unsigned threads = 1;
 };
 
 struct FlipResult

@@ -30,6 +30,7 @@ pcl_gamma_add_gtest(test_inflation test_inflation.cpp hamilton_validator.cpp)
 pcl_gamma_add_gtest(test_sight_lines test_sight_lines.cpp hamilton_validator.cpp line_crossings.cpp)
 pcl_gamma_add_gtest(test_constraints test_constraints.cpp hamilton_validator.cpp)
 pcl_gamma_add_gtest(test_constraints2d test_constraints2d.cpp polygon_validator.cpp)
+pcl_gamma_add_gtest(test_threads test_threads.cpp hamilton_validator.cpp)
 pcl_gamma_add_gtest(test_polygon_validator test_polygon_validator.cpp polygon_validator.cpp)
 pcl_gamma_add_gtest(test_reconstruction2d test_reconstruction2d.cpp polygon_validator.cpp)
 

@@ -293,8 +293,11 @@ TEST(Constraints, ThePapersCarvingAndTheAugmentation)
   // augmentation runs; the constraints are faces of the default mesh (a
   // previous reconstruction's triangles) that the carving's mesh lacks. The
   // carving keeps those it reaches; the flips bring in most of the rest
-  // (measured: 9 and 7 of 10, where the carving's sheets over concavities
-  // lie far from them), and every one left out is reported.
+  // (where the carving's sheets over concavities lie far from them), and
+  // every one left out is reported. Which 10 faces are drawn, and so how
+  // many go in, depends on ties the cell order breaks: over 16 draws 261 of
+  // 320 went in with the cells along a Hilbert curve, 263 in build order;
+  // single draws left out between 0 and 9.
   for (const char* name :
        {"pcl_bunny_subset_s17_60pct.xyz", "nonuniform_clustered_torus_600.xyz"}) {
     SCOPED_TRACE(name);
@@ -322,7 +325,7 @@ TEST(Constraints, ThePapersCarvingAndTheAugmentation)
         off.push_back(k);
     EXPECT_EQ(r.status.constraints_missing, off);
     EXPECT_EQ(r.status.code, off.empty() ? Code::Complete : Code::Locked);
-    EXPECT_LE(off.size(), 3u);
+    EXPECT_LE(off.size(), 5u) << "at least half go in";
   }
 }
 

@@ -145,6 +145,23 @@ TEST(Program, BadOptionsFailCleanly)
   EXPECT_EQ(run("--help", &err), 0);
   EXPECT_EQ(run("--rule frobnicate " + kData + "/bunny.pcd " + tmp("x.ply"), &err), 1);
   EXPECT_NE(err.find("gamma, cap, scaled_cap"), std::string::npos) << err;
+  for (const char* bad : {"--threads -1", "--threads x", "-j 2.5", "--threads"}) {
+    EXPECT_EQ(run(std::string(bad) + " " + kData + "/bunny.pcd " + tmp("x.ply"), &err), 1) << bad;
+    EXPECT_NE(err.find("number of threads"), std::string::npos) << bad << ": " << err;
+  }
+}
+
+// --threads / -j: the file written is the same for any number of threads.
+TEST(Program, ThreadsDoNotChangeTheFile)
+{
+  const std::string input = kData + "/lamppost.pcd";
+  ASSERT_EQ(run("--quiet --threads 1 " + input + " " + tmp("t1.ply")), 0);
+  ASSERT_EQ(run("--quiet -j 2 " + input + " " + tmp("t2.ply")), 0);
+  ASSERT_EQ(run("--quiet --threads 0 " + input + " " + tmp("t0.ply")), 0);
+  const std::string one = readAll(tmp("t1.ply"));
+  EXPECT_GT(one.size(), 1000u);
+  EXPECT_EQ(readAll(tmp("t2.ply")), one);
+  EXPECT_EQ(readAll(tmp("t0.ply")), one);
 }
 
 // --rule picks the selection rule (default cap) and the stats say which.

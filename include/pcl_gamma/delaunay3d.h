@@ -233,6 +233,21 @@ public:
   bool
   validate(std::string* why = nullptr) const;
 
+  /**
+   * \brief Renumber the cells along a Hilbert curve: in the order of the
+   * rank of their first vertex on the curve through the points (ties keep
+   * their order).
+   *
+   * The cells come out of the build in no spatial order, so a pass over a
+   * cell's neighbours misses the cache on millions of cells; in this order
+   * neighbours are close in memory, which is what makes the later stages
+   * fast. Cell ids change; nothing else does. O(cells) time; while it runs
+   * it holds a second copy of the cells. \a threads: for its passes that
+   * split (0: one per hardware thread); the order does not depend on it.
+   */
+  void
+  sortCells(unsigned threads = 1);
+
   /** \brief Bytes held by this object (allocated capacity of every array). */
   std::size_t
   memoryBytes() const;

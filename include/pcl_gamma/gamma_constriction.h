@@ -375,6 +375,21 @@ public:
     return spacing_neighbours_;
   }
 
+  /** \brief The threads the reconstruction may use (0, the default: one per
+   * hardware thread). The mesh does not depend on it. */
+  void
+  setNumberOfThreads(unsigned threads)
+  {
+    threads_ = threads;
+  }
+
+  /** \brief Get the threads the reconstruction may use (0: all). */
+  unsigned
+  getNumberOfThreads() const
+  {
+    return threads_;
+  }
+
   /** \brief Set a progress callback (empty: none). */
   void
   setProgressCallback(const ProgressCallback& callback)
@@ -435,6 +450,7 @@ private:
   double continuation_threshold_ = -std::numeric_limits<double>::infinity();
   pcl_gamma::SelectionRule rule_ = pcl_gamma::SelectionRule::Cap;
   std::size_t spacing_neighbours_ = 10;
+  unsigned threads_ = 0;
   bool refine_ = true;
   bool inflate_ = true;
   bool unfold_ = true;

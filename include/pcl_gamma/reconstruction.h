@@ -83,6 +83,10 @@ struct ReconstructionOptions
    * (ReconstructionStatus::constraints_missing). Empty: none, and the
    * result is exactly the unconstrained one. */
   std::vector<std::vector<std::uint32_t>> constraint_faces;
+  /** \brief Threads the stages may use (0: one per hardware thread). The
+   * result does not depend on it: only work whose parts are independent is
+   * split, and each part's result is merged in a fixed order. */
+  unsigned threads = 0;
   /** \brief Called with the stage ("delaunay", "constriction") and the
    * fraction done; returning false cancels. */
   std::function<bool(const std::string& stage, double fraction)> progress;

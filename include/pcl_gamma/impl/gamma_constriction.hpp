@@ -105,6 +105,7 @@ pcl::GammaConstriction<PointInT>::performReconstruction(std::vector<pcl::Vertice
   options.inflate = inflate_;
   options.unfold = unfold_;
   options.spacing_neighbours = spacing_neighbours_;
+  options.threads = threads_;
   options.progress = progress_;
   if (has_viewpoint_)
     options.viewpoints = {viewpoint_.x(), viewpoint_.y(), viewpoint_.z()};

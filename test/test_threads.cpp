@@ -1,0 +1,127 @@
+/*
+ * pcl_gamma - gamma-neighborhood graph constriction for the Point Cloud Library
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+// The cells along a Hilbert curve (Delaunay3D::sortCells) and the stages
+// split over threads: the same tetrahedrization, and a result that does not
+// depend on the number of threads.
+
+#include "hamilton_validator.h"
+
+#include <pcl_gamma/delaunay3d.h>
+#include <pcl_gamma/reconstruction.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+using Cell = std::array<std::uint32_t, 4>;
+
+/** Points on r = 1 + 0.2 sin(5 theta) sin(5 phi): closed and not convex. */
+std::vector<double>
+bumpySphere(std::size_t n, unsigned seed)
+{
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<double> xyz;
+  while (xyz.size() < 3 * n) {
+    const double x = g(rng), y = g(rng), z = g(rng), len = std::sqrt(x * x + y * y + z * z);
+    if (!(len > 1e-9))
+      continue;
+    const double theta = std::acos(z / len), phi = std::atan2(y, x);
+    const double r = 1.0 + 0.2 * std::sin(5.0 * theta) * std::sin(5.0 * phi);
+    xyz.insert(xyz.end(), {r * x / len, r * y / len, r * z / len});
+  }
+  return xyz;
+}
+
+/** Every cell as its sorted vertices. */
+std::set<Cell>
+cellSet(const pcl_gamma::Delaunay3D& dt)
+{
+  std::set<Cell> out;
+  for (std::uint32_t c = 0; c < dt.numCells(); ++c) {
+    Cell v = {dt.vertex(c, 0), dt.vertex(c, 1), dt.vertex(c, 2), dt.vertex(c, 3)};
+    std::sort(v.begin(), v.end());
+    out.insert(v);
+  }
+  return out;
+}
+
+/** Vertices and neighbours, cell by cell. */
+std::vector<std::uint32_t>
+rows(const pcl_gamma::Delaunay3D& dt)
+{
+  std::vector<std::uint32_t> out;
+  for (std::uint32_t c = 0; c < dt.numCells(); ++c)
+    for (int i = 0; i < 4; ++i)
+      out.insert(out.end(), {dt.vertex(c, i), dt.neighbor(c, i)});
+  return out;
+}
+
+/** The mean distance in memory between neighbouring cells. */
+double
+meanNeighbourGap(const pcl_gamma::Delaunay3D& dt)
+{
+  double sum = 0.0;
+  for (std::uint32_t c = 0; c < dt.numCells(); ++c)
+    for (int i = 0; i < 4; ++i)
+      sum += std::fabs(double(dt.neighbor(c, i)) - double(c));
+  return sum / (4.0 * double(dt.numCells()));
+}
+
+TEST(SortCells, SameTetrahedrizationNeighboursCloserAnyThreads)
+{
+  const std::vector<double> xyz = bumpySphere(20000, 1);
+  pcl_gamma::Delaunay3D built, one, three;
+  ASSERT_TRUE(built.build(xyz));
+  ASSERT_TRUE(one.build(xyz));
+  ASSERT_TRUE(three.build(xyz));
+  one.sortCells(1);
+  three.sortCells(3);
+  std::string why;
+  EXPECT_TRUE(one.validate(&why)) << why;
+  EXPECT_EQ(cellSet(one), cellSet(built));
+  EXPECT_EQ(rows(one), rows(three)) << "the order must not depend on the threads";
+  // Measured: 18,400 cells apart on average in build order, 1,500 after.
+  EXPECT_LT(meanNeighbourGap(one), 0.5 * meanNeighbourGap(built));
+}
+
+TEST(Threads, TheResultDoesNotDependOnThem)
+{
+  // Large enough that every split loop is split (parallelFor's grain is
+  // 4,096 iterations).
+  const std::vector<double> xyz = bumpySphere(30000, 2);
+  const std::size_t n = xyz.size() / 3;
+  pcl_gamma::ReconstructionOptions options;
+  options.threads = 1;
+  const pcl_gamma::Reconstruction a = pcl_gamma::reconstruct(xyz.data(), n, options);
+  ASSERT_TRUE(a.status.complete()) << a.status.message;
+  ASSERT_TRUE(a.status.inflated);
+  ASSERT_GT(a.status.unfold_flips, 0u);
+  std::vector<std::uint32_t> all(n);
+  for (std::size_t i = 0; i < n; ++i)
+    all[i] = std::uint32_t(i);
+  std::string why;
+  EXPECT_TRUE(pcl_gamma_test::isHamiltonPolyhedron(xyz, all, a.triangles, &why)) << why;
+  for (const unsigned threads : {2u, 3u, 0u}) {
+    SCOPED_TRACE(threads);
+    options.threads = threads;
+    const pcl_gamma::Reconstruction b = pcl_gamma::reconstruct(xyz.data(), n, options);
+    EXPECT_EQ(b.status.unfold_flips, a.status.unfold_flips);
+    EXPECT_EQ(b.triangles, a.triangles);
+    EXPECT_EQ(b.volume, a.volume);
+  }
+}
+
+} // namespace
