@@ -84,5 +84,79 @@ isClosedSphere(const std::vector<std::array<std::uint32_t, 3>>& triangles, std::
   return true;
 }
 
+bool
+isDisc(std::vector<std::array<std::uint32_t, 3>> triangles)
+{
+  const std::size_t nf = triangles.size();
+  if (nf == 0)
+    return false;
+  struct Edge
+  {
+    std::uint32_t a, b, face;
+  };
+  std::vector<Edge> edges;
+  edges.reserve(3 * nf);
+  for (std::size_t f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = triangles[f][k], b = triangles[f][(k + 1) % 3];
+      if (a == b)
+        return false;
+      edges.push_back({std::min(a, b), std::max(a, b), std::uint32_t(f)});
+    }
+  std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
+    return x.a != y.a ? x.a < y.a : x.b < y.b;
+  });
+  // Union-find of the triangles through their shared edges; the edges in one
+  // triangle only (the rim) counted at their ends.
+  std::vector<std::uint32_t> parent(nf);
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto root = [&](std::uint32_t f) {
+    while (parent[f] != f)
+      f = parent[f] = parent[parent[f]];
+    return f;
+  };
+  std::vector<std::uint32_t> rim_ends;
+  std::size_t unique_edges = 0, components = nf;
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i + 1;
+    while (j < edges.size() && edges[j].a == edges[i].a && edges[j].b == edges[i].b)
+      ++j;
+    if (j - i > 2)
+      return false;
+    if (j - i == 2) {
+      const std::uint32_t x = root(edges[i].face), y = root(edges[i + 1].face);
+      if (x != y) {
+        parent[x] = y;
+        --components;
+      }
+    }
+    else {
+      rim_ends.push_back(edges[i].a);
+      rim_ends.push_back(edges[i].b);
+    }
+    ++unique_edges;
+    i = j;
+  }
+  if (components != 1)
+    return false;
+  std::sort(rim_ends.begin(), rim_ends.end());
+  for (std::size_t i = 0; i < rim_ends.size();) {
+    std::size_t j = i;
+    while (j < rim_ends.size() && rim_ends[j] == rim_ends[i])
+      ++j;
+    if (j - i != 2)
+      return false; // a vertex where the rim meets itself
+    i = j;
+  }
+  std::vector<std::uint32_t> vertices;
+  vertices.reserve(3 * nf);
+  for (const auto& t : triangles)
+    vertices.insert(vertices.end(), t.begin(), t.end());
+  std::sort(vertices.begin(), vertices.end());
+  const std::size_t nv =
+      std::size_t(std::unique(vertices.begin(), vertices.end()) - vertices.begin());
+  return long(nv) - long(unique_edges) + long(nf) == 1;
+}
+
 } // namespace detail
 } // namespace pcl_gamma

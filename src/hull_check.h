@@ -21,5 +21,12 @@ namespace detail
 bool
 isClosedSphere(const std::vector<std::array<std::uint32_t, 3>>& triangles, std::string* why);
 
+/** Is the triangle set (orientation ignored) a disc: connected through its
+ * edges, no edge in more than two triangles, at each vertex none or two
+ * edges in one triangle only, Euler characteristic 1? Linear in its size up
+ * to a sort; for local checks of a patch of a surface. */
+bool
+isDisc(std::vector<std::array<std::uint32_t, 3>> triangles);
+
 } // namespace detail
 } // namespace pcl_gamma

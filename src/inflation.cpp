@@ -274,7 +274,7 @@ private:
   bool
   eulerUnchanged(const std::vector<std::uint32_t>& set) const;
   bool
-  boundaryIsSphere() const;
+  boundaryIsSphere(const std::vector<std::uint32_t>& set) const;
   /** Solid before the set on trial was made solid. */
   bool
   wasSolid(std::uint32_t c) const
@@ -362,13 +362,29 @@ Inflator::eulerUnchanged(const std::vector<std::uint32_t>& set) const
   return delta == 0;
 }
 
-/** Is the solid's boundary one closed sphere? After a set is added, one
- * cycle at every vertex and an unchanged Euler characteristic cannot tell a
- * sphere from a sphere and a torus (a set closing a pinch can wrap a
- * tunnel), so a set that passed those is checked whole. */
+/** Is the solid's boundary one closed sphere, with the set on trial solid?
+ * After a set is added, one cycle at every vertex and an unchanged Euler
+ * characteristic cannot tell a sphere from a sphere and a torus (a set
+ * closing a pinch can wrap a tunnel). Where the set met the solid in a disc
+ * and shows a disc instead, a disc of the sphere was replaced by a disc:
+ * still a sphere, known from the set alone. Otherwise the whole boundary is
+ * checked (linear in the solid: on millions of cells, checking every set
+ * whole made the inflation quadratic). */
 bool
-Inflator::boundaryIsSphere() const
+Inflator::boundaryIsSphere(const std::vector<std::uint32_t>& set) const
 {
+  std::vector<std::array<std::uint32_t, 3>> met, shown;
+  for (const std::uint32_t c : set)
+    for (int i = 0; i < 4; ++i) {
+      const std::uint32_t n = dt_.neighbor(c, i);
+      if (in_set_[n])
+        continue;
+      const int* f = kFaceTowards[i];
+      (wasSolid(n) ? met : shown)
+          .push_back({dt_.vertex(c, f[0]), dt_.vertex(c, f[2]), dt_.vertex(c, f[1])});
+    }
+  if (isDisc(std::move(met)) && isDisc(std::move(shown)))
+    return true;
   std::vector<std::array<std::uint32_t, 3>> triangles;
   for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
     if (out_.solid[c])
@@ -444,7 +460,7 @@ Inflator::trySet(std::vector<std::uint32_t>& set)
           failed = dt_.vertex(set[k], i);
           where = set[k];
         }
-    ok = failed == kInf && eulerUnchanged(set) && boundaryIsSphere();
+    ok = failed == kInf && eulerUnchanged(set) && boundaryIsSphere(set);
     // A pinch at the failed vertex is closed by taking in all but one of the
     // open cones around it; else the set gives up the vertex's cells.
     const bool closed = failed != kInf && options_.close_pinches && closePinch(failed, where, set);

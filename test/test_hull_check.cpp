@@ -11,7 +11,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -110,6 +113,38 @@ TEST(DirectedEdges, FindsEveryEdgeAndNothingElse)
       found += edges.find(u, v) != DirectedEdges::kNone;
   EXPECT_EQ(found, 54u);
   EXPECT_EQ(edges.begin(100), edges.end(100)); // an id above every vertex
+}
+
+// isDisc(), the inflation's local check that a set swapped a disc of the
+// boundary for a disc.
+TEST(HullCheck, DiscsAndWhatIsNot)
+{
+  using T = std::vector<std::array<std::uint32_t, 3>>;
+  // A fan of six triangles round vertex 0 (closed: 0 is inside the disc).
+  T fan;
+  for (std::uint32_t k = 0; k < 6; ++k)
+    fan.push_back({0, 1 + k, 1 + (k + 1) % 6});
+  EXPECT_TRUE(pcl_gamma::detail::isDisc(fan));
+  EXPECT_TRUE(pcl_gamma::detail::isDisc({{0, 1, 2}}));
+  // The fan without its centre: an annulus of a hexagon ring, 12 triangles.
+  T annulus;
+  for (std::uint32_t k = 0; k < 6; ++k) {
+    const std::uint32_t a = 1 + k, b = 1 + (k + 1) % 6, c = 7 + k, d = 7 + (k + 1) % 6;
+    annulus.push_back({a, b, c});
+    annulus.push_back({b, d, c});
+  }
+  EXPECT_FALSE(pcl_gamma::detail::isDisc(annulus)) << "Euler characteristic 0";
+  EXPECT_FALSE(pcl_gamma::detail::isDisc({{0, 1, 2}, {3, 4, 5}})) << "two pieces";
+  EXPECT_FALSE(pcl_gamma::detail::isDisc({{0, 1, 2}, {0, 3, 4}})) << "a bow tie";
+  EXPECT_FALSE(pcl_gamma::detail::isDisc({{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}}))
+      << "a closed tetrahedron";
+  EXPECT_FALSE(pcl_gamma::detail::isDisc({{0, 1, 2}, {0, 1, 3}, {0, 1, 4}})) << "an edge in three";
+  EXPECT_FALSE(pcl_gamma::detail::isDisc({}));
+  // Two fans joined at one rim vertex: connected through no edge.
+  T two = fan;
+  for (std::uint32_t k = 0; k < 6; ++k)
+    two.push_back({20, 21 + k, k == 5 ? 1 : 21 + (k + 1) % 6});
+  EXPECT_FALSE(pcl_gamma::detail::isDisc(two));
 }
 
 } // namespace
