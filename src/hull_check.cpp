@@ -85,7 +85,7 @@ isClosedSphere(const std::vector<std::array<std::uint32_t, 3>>& triangles, std::
 }
 
 bool
-isDisc(std::vector<std::array<std::uint32_t, 3>> triangles)
+isDisc(const std::vector<std::array<std::uint32_t, 3>>& triangles)
 {
   const std::size_t nf = triangles.size();
   if (nf == 0)

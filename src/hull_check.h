@@ -26,7 +26,7 @@ isClosedSphere(const std::vector<std::array<std::uint32_t, 3>>& triangles, std::
  * edges in one triangle only, Euler characteristic 1? Linear in its size up
  * to a sort; for local checks of a patch of a surface. */
 bool
-isDisc(std::vector<std::array<std::uint32_t, 3>> triangles);
+isDisc(const std::vector<std::array<std::uint32_t, 3>>& triangles);
 
 } // namespace detail
 } // namespace pcl_gamma

@@ -383,7 +383,7 @@ Inflator::boundaryIsSphere(const std::vector<std::uint32_t>& set) const
       (wasSolid(n) ? met : shown)
           .push_back({dt_.vertex(c, f[0]), dt_.vertex(c, f[2]), dt_.vertex(c, f[1])});
     }
-  if (isDisc(std::move(met)) && isDisc(std::move(shown)))
+  if (isDisc(met) && isDisc(shown))
     return true;
   std::vector<std::array<std::uint32_t, 3>> triangles;
   for (std::uint32_t c = 0; c < dt_.numCells(); ++c)

@@ -200,9 +200,9 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
   Delaunay3D dt;
   Clock::time_point t0 = Clock::now();
   const bool built = dt.build(xyz, n);
+  // The later stages walk from cell to neighbour: keep neighbours in cache.
   if (built)
-    dt.sortCells(
-        options.threads); // the later stages walk from cell to neighbour: keep those in cache
+    dt.sortCells(options.threads);
   status.seconds_delaunay = std::chrono::duration<double>(Clock::now() - t0).count();
   status.duplicates_merged = dt.status().duplicates;
   status.unique_points = built ? dt.numVertices() : 0;

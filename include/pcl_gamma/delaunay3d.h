@@ -234,8 +234,8 @@ public:
   validate(std::string* why = nullptr) const;
 
   /**
-   * \brief Renumber the cells along a Hilbert curve: in the order of the
-   * rank of their first vertex on the curve through the points (ties keep
+   * \brief Renumber the cells along a Hilbert curve through the points: in
+   * the order of whichever of their vertices comes first on it (ties keep
    * their order).
    *
    * The cells come out of the build in no spatial order, so a pass over a
