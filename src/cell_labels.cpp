@@ -20,10 +20,11 @@ namespace
 
 constexpr std::uint32_t kNone = Delaunay3D::kNone;
 
+/** A cell's circumcentre; its radius is CellLabels::radius (the labels
+ * keep that, and one copy is 8 bytes a cell less at the flood's peak). */
 struct Sphere
 {
   double centre[3];
-  double radius; // +infinity for a flat cell
 };
 
 double
@@ -36,17 +37,16 @@ dot3(const double* x, const double* y)
  * meet: (Ra^2 + Rb^2 - d^2) / (2 Ra Rb), written so that it does not
  * overflow; 0 (undecided) when either is flat. */
 double
-meetingDepth(const Sphere& a, const Sphere& b)
+meetingDepth(const Sphere& a, double ra, const Sphere& b, double rb)
 {
-  if (!std::isfinite(a.radius) || !std::isfinite(b.radius) || !(a.radius > 0.0) ||
-      !(b.radius > 0.0))
+  if (!std::isfinite(ra) || !std::isfinite(rb) || !(ra > 0.0) || !(rb > 0.0))
     return 0.0;
   double d[3];
   for (int j = 0; j < 3; ++j)
     d[j] = a.centre[j] - b.centre[j];
   const double dd = std::sqrt(dot3(d, d));
-  const double x = a.radius / b.radius, y = b.radius / a.radius, z = dd / a.radius;
-  const double depth = 0.5 * (x + y - z * (dd / b.radius));
+  const double x = ra / rb, y = rb / ra, z = dd / ra;
+  const double depth = 0.5 * (x + y - z * (dd / rb));
   return std::clamp(depth, -1.0, 1.0);
 }
 
@@ -120,19 +120,22 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
   for (std::size_t i = 0; i < 3 * np; ++i)
     unit[i] = std::ldexp(dt.point(0)[i], -scale);
   auto point = [&](std::uint32_t v) { return &unit[3 * std::size_t(v)]; };
+  CellLabels out;
+  out.radius.resize(nc);
+  std::vector<double>& radius = out.radius;
   std::vector<Sphere> sphere(nc);
   parallelFor(nc, threadCount(threads), [&](std::size_t begin, std::size_t end, unsigned) {
     for (std::size_t c = begin; c < end; ++c) {
       const auto cell = static_cast<std::uint32_t>(c);
       if (dt.isInfinite(cell)) {
-        sphere[c].radius = std::numeric_limits<double>::infinity();
+        radius[c] = std::numeric_limits<double>::infinity();
         continue;
       }
-      sphere[c].radius = cellCircumsphere(point(dt.vertex(cell, 0)),
-                                          point(dt.vertex(cell, 1)),
-                                          point(dt.vertex(cell, 2)),
-                                          point(dt.vertex(cell, 3)),
-                                          sphere[c].centre);
+      radius[c] = cellCircumsphere(point(dt.vertex(cell, 0)),
+                                   point(dt.vertex(cell, 1)),
+                                   point(dt.vertex(cell, 2)),
+                                   point(dt.vertex(cell, 3)),
+                                   sphere[c].centre);
     }
   });
 
@@ -158,13 +161,13 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
   }
   std::vector<std::uint32_t> pole1(np, kNone), pole2(np, kNone);
   for (std::uint32_t c = 0; c < nc; ++c) {
-    if (dt.isInfinite(c) || !std::isfinite(sphere[c].radius))
+    if (dt.isInfinite(c) || !std::isfinite(radius[c]))
       continue;
     for (int i = 0; i < 4; ++i) {
       const std::uint32_t p = dt.vertex(c, i);
       if (on_hull[p])
         continue;
-      if (pole1[p] == kNone || sphere[c].radius > sphere[pole1[p]].radius)
+      if (pole1[p] == kNone || radius[c] > radius[pole1[p]])
         pole1[p] = c;
     }
   }
@@ -183,7 +186,7 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
   }
   std::vector<double> pole2_cos(np, 0.0);
   for (std::uint32_t c = 0; c < nc; ++c) {
-    if (dt.isInfinite(c) || !std::isfinite(sphere[c].radius))
+    if (dt.isInfinite(c) || !std::isfinite(radius[c]))
       continue;
     for (int i = 0; i < 4; ++i) {
       const std::uint32_t p = dt.vertex(c, i);
@@ -199,19 +202,15 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
       const double cosine = dot3(e, dir) / ne;
       if (!(cosine < 0.0))
         continue;
-      if (pole2[p] == kNone || sphere[c].radius > sphere[pole2[p]].radius) {
+      if (pole2[p] == kNone || radius[c] > radius[pole2[p]]) {
         pole2[p] = c;
         pole2_cos[p] = cosine;
       }
     }
   }
 
-  CellLabels out;
   out.inside.assign(nc, 0);
   out.confidence.assign(nc, -2.0f);
-  out.radius.resize(nc);
-  for (std::uint32_t c = 0; c < nc; ++c)
-    out.radius[c] = sphere[c].radius;
   std::vector<char> done(nc, 0);
   BucketQueue queue;
   // An offer no better than one the cell already has for that label is
@@ -230,7 +229,7 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
     for (int i = 0; i < 4; ++i) {
       const std::uint32_t n = dt.neighbor(c, i);
       if (!done[n])
-        offer(n, inside, meetingDepth(sphere[c], sphere[n]));
+        offer(n, inside, meetingDepth(sphere[c], radius[c], sphere[n], radius[n]));
     }
     for (int i = 0; i < 4; ++i) {
       const std::uint32_t p = dt.vertex(c, i);
@@ -255,7 +254,7 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
     done[c] = 1;
     const int k = dt.infiniteIndex(c);
     const std::uint32_t b = dt.neighbor(c, k);
-    if (!std::isfinite(sphere[b].radius)) {
+    if (!std::isfinite(radius[b])) {
       offer(b, false, 0.0);
       continue;
     }
@@ -272,13 +271,17 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
     double e[3];
     for (int j = 0; j < 3; ++j)
       e[j] = sphere[b].centre[j] - a[j];
-    const double depth =
-        nw > 0.0 ? std::clamp(dot3(w, e) / (nw * sphere[b].radius), -1.0, 1.0) : 0.0;
+    const double depth = nw > 0.0 ? std::clamp(dot3(w, e) / (nw * radius[b]), -1.0, 1.0) : 0.0;
     offer(b, false, depth);
   }
   for (std::uint32_t p = 0; p < np; ++p)
     if (on_hull[p])
       offer(pole2[p], true, -pole2_cos[p]);
+  // The flood needs the spheres and the poles only: on millions of points
+  // it is the pipeline's peak of memory, so the rest goes first.
+  unit = std::vector<double>();
+  normal = std::vector<double>();
+  pole_dir = std::vector<double>();
 
   while (!queue.empty()) {
     const Pending e = queue.pop();
