@@ -41,8 +41,7 @@ bool
 parseXyz(const std::string& text, PointSet& points, std::string& error)
 {
   points = PointSet();
-  std::istringstream in(text);
-  return pcl_gamma::readXyz(in, "line", points.xyz, &error);
+  return pcl_gamma::parseXyz(text.data(), text.size(), "line", points.xyz, &error);
 }
 
 bool
@@ -92,14 +91,29 @@ readPoints(const std::string& path, PointSet& points, std::string& error)
     error = "unknown input extension of '" + path + "' (expected .pcd, .ply, .obj or .xyz)";
     return false;
   }
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (!in && !in.eof()) {
-    error = "cannot read '" + path + "'";
-    return false;
+  // Read whole: in one piece when the size is known (no stream copies of
+  // what can be a large file), else (a pipe) through the stream buffer.
+  std::string bytes;
+  const std::streamoff size = in.seekg(0, std::ios::end) ? std::streamoff(in.tellg()) : -1;
+  if (size >= 0 && in.seekg(0, std::ios::beg)) {
+    bytes.resize(std::size_t(size));
+    if (size > 0 && !in.read(&bytes[0], std::streamsize(size))) {
+      error = "cannot read '" + path + "'";
+      return false;
+    }
+  }
+  else {
+    in.clear();
+    std::ostringstream stream;
+    stream << in.rdbuf();
+    if (!in && !in.eof()) {
+      error = "cannot read '" + path + "'";
+      return false;
+    }
+    bytes = stream.str();
   }
   std::string why;
-  if (!parse(bytes.str(), points, why)) {
+  if (!parse(bytes, points, why)) {
     error = "cannot read a point cloud from '" + path + "': " + why;
     return false;
   }

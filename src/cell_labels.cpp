@@ -115,10 +115,10 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
   for (std::size_t i = 0; i < 3 * np; ++i)
     if (std::isfinite(dt.point(0)[i]))
       largest = std::max(largest, std::fabs(dt.point(0)[i]));
-  const int scale = largest > 0.0 ? std::ilogb(largest) : 0;
+  const int scale = largest > 0.0 ? exponentOf(largest) : 0;
   std::vector<double> unit(3 * np);
   for (std::size_t i = 0; i < 3 * np; ++i)
-    unit[i] = std::ldexp(dt.point(0)[i], -scale);
+    unit[i] = timesPow2(dt.point(0)[i], -scale);
   auto point = [&](std::uint32_t v) { return &unit[3 * std::size_t(v)]; };
   CellLabels out;
   out.radius.resize(nc);

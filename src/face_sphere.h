@@ -12,6 +12,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <initializer_list>
 #include <limits>
 
@@ -19,6 +21,30 @@ namespace pcl_gamma
 {
 namespace detail
 {
+
+/** std::ilogb(x) for finite non-zero x, read off the exponent bits: the
+ * libm call is most of the cost of the scaling below, millions of times. */
+inline int
+exponentOf(double x)
+{
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  const int e = int((bits >> 52) & 0x7ff);
+  return e != 0 ? e - 1023 : std::ilogb(x); // subnormal: the slow way
+}
+
+/** std::ldexp(x, k): one multiplication by 2^k, rounded once like ldexp,
+ * when 2^k is a normal double; ldexp otherwise. */
+inline double
+timesPow2(double x, int k)
+{
+  if (k < -1022 || k > 1023)
+    return std::ldexp(x, k);
+  const std::uint64_t bits = std::uint64_t(k + 1023) << 52;
+  double p;
+  std::memcpy(&p, &bits, sizeof p);
+  return x * p;
+}
 
 /** Scales the given 3-vectors (null: skipped) by one power of two 2^-k so
  * that the largest coordinate is about 1; returns k (0 when all are zero or
@@ -33,11 +59,11 @@ unitScale(std::initializer_list<double*> vectors)
         largest = std::max(largest, std::fabs(x[j]));
   if (!(largest > 0.0) || !std::isfinite(largest))
     return 0;
-  const int k = std::ilogb(largest);
+  const int k = exponentOf(largest);
   for (double* x : vectors)
     if (x)
       for (int j = 0; j < 3; ++j)
-        x[j] = std::ldexp(x[j], -k);
+        x[j] = timesPow2(x[j], -k);
   return k;
 }
 
@@ -129,10 +155,10 @@ cellCircumsphere(const double* a, const double* b, const double* c, const double
       (e[0][0] * (e[1][1] * r[2] - r[1] * e[2][1]) - e[0][1] * (e[1][0] * r[2] - r[1] * e[2][0]) +
        r[0] * (e[1][0] * e[2][1] - e[1][1] * e[2][0])) /
           det};
-  const double radius = std::ldexp(std::sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]), k);
+  const double radius = timesPow2(std::sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]), k);
   if (centre)
     for (int j = 0; j < 3; ++j)
-      centre[j] = a[j] + std::ldexp(o[j], k);
+      centre[j] = a[j] + timesPow2(o[j], k);
   return radius;
 }
 

@@ -31,14 +31,15 @@ enum Tier : std::uint8_t
   kSeenTier = 2
 };
 
-/** Smallest first: by tier, and within each, the key. */
+/** Smallest first: by tier, and within each, the key. 16 bytes: the heap
+ * holds millions. */
 struct Candidate
 {
-  std::uint8_t tier;
   double key;
   std::uint32_t cell;
+  std::uint8_t tier;
   bool
-  operator<(const Candidate& o) const // std::priority_queue pops the largest
+  operator<(const Candidate& o) const // the heap pops the largest
   {
     if (tier != o.tier)
       return tier > o.tier;
@@ -64,9 +65,12 @@ public:
   , in_solid_(dt.numPoints(), 0)
   , near_(dt.numCells(), 0)
   , in_set_(dt.numCells(), 0)
-  , queued_(dt.numCells(), 0)
+  , flags_(dt.numCells(), 0)
   {
     out_.solid.assign(dt.numCells(), 0);
+    for (std::uint32_t c = 0; c < dt.numCells(); ++c)
+      flags_[c] = std::uint8_t((dt.isInfinite(c) ? kInfinite : 0) |
+                               (labels.inside[c] ? kInside : 0) | (isSeen(c) ? kSeen : 0));
   }
 
   Inflation
@@ -135,14 +139,16 @@ private:
   void
   offer(std::uint32_t c)
   {
-    if (queued_[c])
+    if (flags_[c] & kQueued)
       return; // its key never changes: one entry is enough
-    queued_[c] = 1;
-    const Tier tier = isSeen(c) ? kSeenTier : !labels_.inside[c] ? kOutsideTier : kInsideTier;
+    flags_[c] |= kQueued;
+    const Tier tier = (flags_[c] & kSeen)      ? kSeenTier
+                      : !(flags_[c] & kInside) ? kOutsideTier
+                                               : kInsideTier;
     double key = tier != kInsideTier ? labels_.radius[c] : -labels_.radius[c];
     if (tier == kSeenTier && options_.lines_per_cell)
       key = double((*options_.lines_per_cell)[c]);
-    heap_.push(Candidate{std::uint8_t(tier), key, c});
+    heap_.push(Candidate{key, c, std::uint8_t(tier)});
   }
 
   bool
@@ -159,14 +165,15 @@ private:
       if (e.tier > tier_allowed_)
         return; // the heap pops by tier: none of the allowed ones is left
       heap_.pop();
-      queued_[e.cell] = 0;
+      flags_[e.cell] &= std::uint8_t(~kQueued);
       if (out_.solid[e.cell])
         continue;
       const int mask = solidFaces(e.cell);
-      if (!addable(e.cell, mask))
-        continue;
+      // The cheap test first: addable() may walk around an edge.
       if (e.tier != kInsideTier && __builtin_popcount(mask) != 1 && !near_[e.cell])
         continue; // an outside cell only to reach a vertex, or near one
+      if (!addable(e.cell, mask))
+        continue;
       add(e.cell);
     }
   }
@@ -208,8 +215,8 @@ private:
         !options_.progress(double(out_.vertices_reached) / double(dt_.numVertices())))
       out_.cancelled = true;
     out_.solid[c] = 1;
-    (labels_.inside[c] ? out_.added_inside : out_.added_outside) += 1;
-    out_.added_seen += isSeen(c) ? 1 : 0;
+    (flags_[c] & kInside ? out_.added_inside : out_.added_outside) += 1;
+    out_.added_seen += flags_[c] & kSeen ? 1 : 0;
     for (int i = 0; i < 4; ++i) {
       const std::uint32_t v = dt_.vertex(c, i);
       if (!in_solid_[v]) {
@@ -219,7 +226,7 @@ private:
     }
     for (int i = 0; i < 4; ++i) {
       const std::uint32_t n = dt_.neighbor(c, i);
-      if (!out_.solid[n] && !dt_.isInfinite(n))
+      if (!out_.solid[n] && !(flags_[n] & kInfinite))
         offer(n);
     }
   }
@@ -289,7 +296,16 @@ private:
   std::priority_queue<Candidate> heap_;
   std::vector<char> near_;   // per cell: may fill a dent (the rescue rings)
   std::vector<char> in_set_; // per cell: in the set on trial
-  std::vector<char> queued_; // per cell: in the heap
+  // Per cell, what the growth asks of each cell it meets, in one byte: one
+  // cache miss where there were one per array and the cell's vertices.
+  enum : std::uint8_t
+  {
+    kQueued = 1,   // in the heap
+    kInside = 2,   // labelled inside
+    kSeen = 4,     // a line of sight goes through it
+    kInfinite = 8, // has the vertex at infinity
+  };
+  std::vector<std::uint8_t> flags_;
   std::size_t added_ = 0;
   Tier tier_allowed_ = kSeenTier; // the last tier drain() may add
   Inflation out_;

@@ -58,7 +58,7 @@ capHeight(const double* a, const double* b, const double* c, const double* d)
   const double h = f.q / (2.0 * f.t), R = std::sqrt(f.r2 + h * h);
   // R - h without cancellation when h > 0: (R^2 - h^2) / (R + h) = r^2 / (R + h).
   const double cap = h > 0.0 ? f.r2 / (R + h) : R - h;
-  return std::ldexp(cap, f.scale);
+  return detail::timesPow2(cap, f.scale);
 }
 
 namespace

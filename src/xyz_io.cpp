@@ -5,20 +5,112 @@
 #include <pcl_gamma/xyz_io.h>
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
 namespace pcl_gamma
 {
 
+namespace
+{
+
+bool
+isBlank(char c)
+{
+  // strtod's white space (C locale) other than the newline, which ends a line.
+  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
+
+/** The number at \a s (no blank before it) of the line ending at \a end, as
+ * strtod would read it; false where strtod finds none or overflows.
+ * from_chars reads the usual decimal forms several times faster; whatever
+ * it does not end on a blank or the line's end (a '+', hexadecimal, a range
+ * error), and a NaN (strtod keeps its payload), goes to strtod, so the
+ * result is strtod's in every case. */
+bool
+readNumber(const char*& s, const char* end, double& value)
+{
+  const std::from_chars_result r = std::from_chars(s, end, value);
+  if (r.ec == std::errc() && (r.ptr == end || isBlank(*r.ptr)) && !std::isnan(value)) {
+    s = r.ptr;
+    return true;
+  }
+  const std::string rest(s, end); // strtod needs a terminated string
+  char* stop = nullptr;
+  errno = 0;
+  value = std::strtod(rest.c_str(), &stop);
+  // ERANGE on underflow still yields the nearest double: keep it.
+  if (stop == rest.c_str() || (errno == ERANGE && (value == HUGE_VAL || value == -HUGE_VAL)))
+    return false;
+  s += stop - rest.c_str();
+  return true;
+}
+
+/** Appends the points of the whole lines in [text, text + size), counting
+ * them on from \a line_no. */
+bool
+appendLines(const char* text,
+            std::size_t size,
+            const std::string& name,
+            std::size_t& line_no,
+            std::vector<double>& xyz,
+            std::string* error)
+{
+  const char* const text_end = text + size;
+  for (const char* line = text; line < text_end;) {
+    const char* newline =
+        static_cast<const char*>(std::memchr(line, '\n', std::size_t(text_end - line)));
+    const char* next = newline ? newline + 1 : text_end;
+    // A NUL ends the line's text, as it did when lines were C strings.
+    const char* nul = static_cast<const char*>(std::memchr(line, '\0', std::size_t(next - line)));
+    const char* end = nul ? nul : newline ? newline : text_end;
+    ++line_no;
+    const char* s = line;
+    line = next;
+    while (s < end && (*s == ' ' || *s == '\t' || *s == '\r'))
+      ++s;
+    if (s == end || *s == '#')
+      continue;
+    double v[3];
+    for (double& value : v) {
+      while (s < end && isBlank(*s))
+        ++s;
+      if (s == end || !readNumber(s, end, value)) {
+        if (error)
+          *error = name + ":" + std::to_string(line_no) + ": expected three numbers";
+        xyz.clear();
+        return false;
+      }
+    }
+    xyz.insert(xyz.end(), v, v + 3);
+  }
+  return true;
+}
+
+} // namespace
+
+bool
+parseXyz(const char* text,
+         std::size_t size,
+         const std::string& name,
+         std::vector<double>& xyz,
+         std::string* error)
+{
+  xyz.clear();
+  std::size_t line_no = 0;
+  return appendLines(text, size, name, line_no, xyz, error);
+}
+
 bool
 readXyz(const std::string& path, std::vector<double>& xyz, std::string* error)
 {
   xyz.clear();
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) {
     if (error)
       *error = "cannot open '" + path + "'";
@@ -31,32 +123,24 @@ bool
 readXyz(std::istream& in, const std::string& path, std::vector<double>& xyz, std::string* error)
 {
   xyz.clear();
-  std::string line;
+  // Blocks of whole lines: the file is never held whole.
+  constexpr std::size_t kBlock = std::size_t(1) << 20;
+  std::string buffer;
   std::size_t line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    const char* s = line.c_str();
-    while (*s == ' ' || *s == '\t' || *s == '\r')
-      ++s;
-    if (*s == '\0' || *s == '#')
-      continue;
-    double v[3];
-    for (double& value : v) {
-      char* end = nullptr;
-      errno = 0;
-      value = std::strtod(s, &end);
-      // ERANGE on underflow still yields the nearest double: keep it.
-      if (end == s || (errno == ERANGE && (value == HUGE_VAL || value == -HUGE_VAL))) {
-        if (error)
-          *error = path + ":" + std::to_string(line_no) + ": expected three numbers";
-        xyz.clear();
-        return false;
-      }
-      s = end;
-    }
-    xyz.insert(xyz.end(), v, v + 3);
+  for (;;) {
+    const std::size_t kept = buffer.size();
+    buffer.resize(kept + kBlock);
+    in.read(&buffer[kept], std::streamsize(kBlock));
+    buffer.resize(kept + std::size_t(in.gcount()));
+    if (!in) // the end (or an error: what was read is used, as getline did)
+      return appendLines(buffer.data(), buffer.size(), path, line_no, xyz, error);
+    const std::size_t last = buffer.rfind('\n');
+    if (last == std::string::npos)
+      continue; // one long line so far
+    if (!appendLines(buffer.data(), last + 1, path, line_no, xyz, error))
+      return false;
+    buffer.erase(0, last + 1);
   }
-  return true;
 }
 
 bool

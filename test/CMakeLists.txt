@@ -14,6 +14,8 @@ function(pcl_gamma_add_gtest name)
 endfunction()
 
 pcl_gamma_add_gtest(test_spatial_sort test_spatial_sort.cpp)
+pcl_gamma_add_gtest(test_xyz_read test_xyz_read.cpp)
+pcl_gamma_add_gtest(test_face_sphere test_face_sphere.cpp)
 pcl_gamma_add_gtest(test_predicates test_predicates.cpp)
 pcl_gamma_add_gtest(test_predicate_stages test_predicate_stages.cpp)
 pcl_gamma_add_gtest(test_lens test_lens.cpp)

@@ -18,7 +18,7 @@ namespace pcl_gamma
  * numbers of a line are x y z (further columns, e.g. normals, are ignored);
  * blank lines and lines starting with '#' are skipped.
  *
- * Numbers are parsed with strtod, so "nan" and "inf" are read as such (the
+ * Numbers are read as strtod reads them, so "nan" and "inf" are read as such (the
  * caller decides what to do with them). Returns false and sets \a error on a
  * missing file or a malformed line; \a xyz then is empty.
  */
@@ -31,6 +31,14 @@ readXyz(std::istream& in,
         const std::string& name,
         std::vector<double>& xyz,
         std::string* error = nullptr);
+
+/** \brief The same from the \a size bytes at \a text (a file read whole). */
+bool
+parseXyz(const char* text,
+         std::size_t size,
+         const std::string& name,
+         std::vector<double>& xyz,
+         std::string* error = nullptr);
 
 /**
  * \brief Read a plain-text file of faces (ReconstructionOptions::
