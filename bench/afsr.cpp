@@ -9,6 +9,7 @@
 
 #include "cgal_peer.h"
 #include "commands.h"
+#include "measure.h"
 
 #include <pcl_gamma/xyz_io.h>
 
@@ -57,6 +58,8 @@ runAfsr(int argc, char** argv)
     std::fprintf(stderr, "pcl_gamma_bench: afsr: built without CGAL\n");
     return 1;
   }
+  // As pcl_gamma_reconstruct does, so that both programs run alike.
+  pcl_gamma_bench::keepHeapWarm();
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<double> xyz;
   std::string error;

@@ -350,23 +350,6 @@ runGen(int argc, char** argv)
 // ---------------------------------------------------------------------------
 // Measurement.
 
-/**
- * \brief For --warm-heap: make glibc keep freed memory for reuse instead of
- * returning it to the system, so that only the first run pays the page faults
- * of first-touching its memory (on a VM they can cost 10 us per 4 KiB page).
- * Serve every request from the arenas (M_MMAP_MAX = 0) and never trim them
- * (M_TRIM_THRESHOLD as large as mallopt takes). Returns false without glibc.
- */
-bool
-keepHeapWarm()
-{
-#ifdef __GLIBC__
-  return mallopt(M_MMAP_MAX, 0) == 1 && mallopt(M_TRIM_THRESHOLD, INT_MAX) == 1;
-#else
-  return false;
-#endif
-}
-
 /** \brief Measurements of one tool over the repeated runs. */
 struct Runs
 {
@@ -459,7 +442,7 @@ runDelaunay(int argc, char** argv)
     return fail("delaunay: --vs-cgal: this pcl_gamma_bench was built without CGAL "
                 "(find_package(CGAL) failed when bench/ was configured); install CGAL "
                 "(Debian: libcgal-dev) and reconfigure");
-  if (warm_heap && !keepHeapWarm())
+  if (warm_heap && !pcl_gamma_bench::keepHeapWarm())
     return fail("delaunay: --warm-heap: not supported with this C library (needs glibc)");
 #ifndef NDEBUG
   std::fprintf(stderr,

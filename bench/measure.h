@@ -19,8 +19,32 @@
 #include <unistd.h>
 #endif
 
+#ifdef __GLIBC__
+#include <malloc.h>
+
+#include <climits>
+#endif
+
 namespace pcl_gamma_bench
 {
+
+/**
+ * \brief Make glibc keep freed memory for reuse instead of returning it to
+ * the system, so that memory is first-touched once (on a VM a page fault can
+ * cost 10 us per 4 KiB page): every request from the arenas (M_MMAP_MAX = 0),
+ * never trimmed (M_TRIM_THRESHOLD as large as mallopt takes). For delaunay's
+ * --warm-heap, and for afsr, as pcl_gamma_reconstruct does the same. Returns
+ * false without glibc.
+ */
+inline bool
+keepHeapWarm()
+{
+#ifdef __GLIBC__
+  return mallopt(M_MMAP_MAX, 0) == 1 && mallopt(M_TRIM_THRESHOLD, INT_MAX) == 1;
+#else
+  return false;
+#endif
+}
 
 /** \brief The process's anonymous resident memory (RssAnon of
  * /proc/self/status) in bytes, or -1 where it cannot be read. */

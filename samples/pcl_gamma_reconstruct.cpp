@@ -17,6 +17,12 @@
 
 #include <unistd.h>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+
+#include <climits>
+#endif
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -353,12 +359,27 @@ jsonStats(const Run& run, const pcl_gamma_samples::FileReconstruction& f, double
   return j + "}\n";
 }
 
+/** The pipeline allocates and frees arrays of hundreds of megabytes, stage
+ * after stage; glibc maps each one afresh and returns it on free, so every
+ * stage pays the page faults of first touching its memory again (1.1 s of
+ * 15.7 s at 10^6 points). A program that ends after one mesh can keep what
+ * it freed: every request from the heap, never trimmed. */
+void
+keepFreedMemory()
+{
+#ifdef __GLIBC__
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, INT_MAX);
+#endif
+}
+
 } // namespace
 
 int
 main(int argc, char** argv)
 {
   using pcl_gamma_samples::Precision;
+  keepFreedMemory();
   Options o;
   const int parsed = parse(argc, argv, o);
   if (parsed >= 0)
