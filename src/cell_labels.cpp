@@ -159,18 +159,36 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
         normal[3 * p + j] += w[j];
     }
   }
+  // Each vertex's poles are the largest circumspheres among its cells (the
+  // first such cell on a tie), found over ranges of cells in parallel: each
+  // range keeps its own, merged in range order, which gives the cells one
+  // pass in cell order gives. (At most 8 ranges: each holds 4 or 12 bytes a
+  // point.)
+  const unsigned parts = std::min(threadCount(threads), 8u);
   std::vector<std::uint32_t> pole1(np, kNone), pole2(np, kNone);
-  for (std::uint32_t c = 0; c < nc; ++c) {
-    if (dt.isInfinite(c) || !std::isfinite(radius[c]))
-      continue;
-    for (int i = 0; i < 4; ++i) {
-      const std::uint32_t p = dt.vertex(c, i);
-      if (on_hull[p])
+  std::vector<std::vector<std::uint32_t>> range_pole(parts);
+  auto better = [&](std::uint32_t c, std::uint32_t than) {
+    return c != kNone && (than == kNone || radius[c] > radius[than]);
+  };
+  parallelFor(nc, parts, [&](std::size_t begin, std::size_t end, unsigned t) {
+    std::vector<std::uint32_t>& pole = t == 0 ? pole1 : range_pole[t];
+    if (t > 0)
+      pole.assign(np, kNone);
+    for (auto c = static_cast<std::uint32_t>(begin); c < end; ++c) {
+      if (dt.isInfinite(c) || !std::isfinite(radius[c]))
         continue;
-      if (pole1[p] == kNone || radius[c] > radius[pole1[p]])
-        pole1[p] = c;
+      for (int i = 0; i < 4; ++i) {
+        const std::uint32_t p = dt.vertex(c, i);
+        if (!on_hull[p] && better(c, pole[p]))
+          pole[p] = c;
+      }
     }
-  }
+  });
+  for (unsigned t = 1; t < parts; ++t)
+    if (!range_pole[t].empty())
+      for (std::uint32_t p = 0; p < np; ++p)
+        if (better(range_pole[t][p], pole1[p]))
+          pole1[p] = range_pole[t][p];
   // The unit direction from each vertex to its first pole, once per vertex.
   std::vector<double> pole_dir(3 * np, 0.0);
   for (std::uint32_t p = 0; p < np; ++p) {
@@ -185,29 +203,45 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
         dir[j] /= n;
   }
   std::vector<double> pole2_cos(np, 0.0);
-  for (std::uint32_t c = 0; c < nc; ++c) {
-    if (dt.isInfinite(c) || !std::isfinite(radius[c]))
-      continue;
-    for (int i = 0; i < 4; ++i) {
-      const std::uint32_t p = dt.vertex(c, i);
-      if (!on_hull[p] && pole1[p] == kNone)
+  std::vector<std::vector<double>> range_cos(parts);
+  parallelFor(nc, parts, [&](std::size_t begin, std::size_t end, unsigned t) {
+    std::vector<std::uint32_t>& pole = t == 0 ? pole2 : range_pole[t];
+    std::vector<double>& cos = t == 0 ? pole2_cos : range_cos[t];
+    if (t > 0) {
+      pole.assign(np, kNone);
+      cos.assign(np, 0.0);
+    }
+    for (auto c = static_cast<std::uint32_t>(begin); c < end; ++c) {
+      if (dt.isInfinite(c) || !std::isfinite(radius[c]))
         continue;
-      const double* dir = &pole_dir[3 * std::size_t(p)];
-      double e[3];
-      for (int j = 0; j < 3; ++j)
-        e[j] = sphere[c].centre[j] - point(p)[j];
-      const double ne = std::sqrt(dot3(e, e));
-      if (!(ne > 0.0))
-        continue;
-      const double cosine = dot3(e, dir) / ne;
-      if (!(cosine < 0.0))
-        continue;
-      if (pole2[p] == kNone || radius[c] > radius[pole2[p]]) {
-        pole2[p] = c;
-        pole2_cos[p] = cosine;
+      for (int i = 0; i < 4; ++i) {
+        const std::uint32_t p = dt.vertex(c, i);
+        if (!on_hull[p] && pole1[p] == kNone)
+          continue;
+        const double* dir = &pole_dir[3 * std::size_t(p)];
+        double e[3];
+        for (int j = 0; j < 3; ++j)
+          e[j] = sphere[c].centre[j] - point(p)[j];
+        const double ne = std::sqrt(dot3(e, e));
+        if (!(ne > 0.0))
+          continue;
+        const double cosine = dot3(e, dir) / ne;
+        if (cosine < 0.0 && better(c, pole[p])) {
+          pole[p] = c;
+          cos[p] = cosine;
+        }
       }
     }
-  }
+  });
+  for (unsigned t = 1; t < parts; ++t)
+    if (!range_pole[t].empty())
+      for (std::uint32_t p = 0; p < np; ++p)
+        if (better(range_pole[t][p], pole2[p])) {
+          pole2[p] = range_pole[t][p];
+          pole2_cos[p] = range_cos[t][p];
+        }
+  range_pole = {};
+  range_cos = {};
 
   out.inside.assign(nc, 0);
   out.confidence.assign(nc, -2.0f);

@@ -5,6 +5,7 @@
 #include "hull_check.h"
 
 #include "directed_edges.h"
+#include "parallel.h"
 
 #include <algorithm>
 #include <numeric>
@@ -13,9 +14,15 @@ namespace pcl_gamma
 {
 namespace detail
 {
+namespace
+{
+constexpr std::uint32_t kNoVertex = 0xffffffffu;
+} // namespace
 
 bool
-isClosedSphere(const std::vector<std::array<std::uint32_t, 3>>& triangles, std::string* why)
+isClosedSphere(const std::vector<std::array<std::uint32_t, 3>>& triangles,
+               std::string* why,
+               unsigned threads)
 {
   auto fail = [&](const std::string& reason) {
     if (why)
@@ -26,36 +33,73 @@ isClosedSphere(const std::vector<std::array<std::uint32_t, 3>>& triangles, std::
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
       return fail("degenerate triangle");
   const DirectedEdges edges(triangles);
-  for (std::uint32_t u = 0; u < edges.numIds(); ++u)
-    for (std::size_t e = edges.begin(u); e < edges.end(u); ++e) {
-      if (e + 1 < edges.end(u) && edges.to(e) == edges.to(e + 1))
-        return fail("a directed edge occurs twice");
-      if (edges.find(edges.to(e), u) == DirectedEdges::kNone)
-        return fail("an edge with one triangle: not closed");
-    }
+  // The per-vertex checks read only: each thread checks a range of vertices
+  // up to its first failure, and the failure at the smallest vertex is the
+  // one a single pass in vertex order would have met first.
+  const std::size_t num_ids = edges.numIds();
+  const unsigned parts = threadCount(threads);
+  struct Failure
+  {
+    std::uint32_t vertex = kNoVertex;
+    int reason = 0;
+  };
+  std::vector<Failure> failures(parts);
+  auto firstFailure = [&]() {
+    Failure first;
+    for (const Failure& f : failures)
+      if (f.vertex < first.vertex)
+        first = f;
+    return first;
+  };
+  parallelFor(num_ids, parts, [&](std::size_t begin, std::size_t end, unsigned t) {
+    for (auto u = static_cast<std::uint32_t>(begin); u < end; ++u)
+      for (std::size_t e = edges.begin(u); e < edges.end(u); ++e) {
+        if (e + 1 < edges.end(u) && edges.to(e) == edges.to(e + 1)) {
+          failures[t] = {u, 1};
+          return;
+        }
+        if (edges.find(edges.to(e), u) == DirectedEdges::kNone) {
+          failures[t] = {u, 2};
+          return;
+        }
+      }
+  });
+  const Failure edge_failure = firstFailure();
+  if (edge_failure.reason == 1)
+    return fail("a directed edge occurs twice");
+  if (edge_failure.reason == 2)
+    return fail("an edge with one triangle: not closed");
 
   // Around each vertex v the triangles (v, a, c) chain a -> c: one cycle
   // through all of v's edges, or the link is pinched.
   auto third = [&](std::size_t e) {
     return triangles[edges.triangle(e)][(edges.corner(e) + 2) % 3];
   };
-  std::size_t vertices = 0;
-  for (std::uint32_t v = 0; v < edges.numIds(); ++v) {
-    const std::size_t degree = edges.end(v) - edges.begin(v);
-    if (degree == 0)
-      continue;
-    const std::uint32_t start = edges.to(edges.begin(v));
-    std::uint32_t a = start;
-    std::size_t steps = 0;
-    do {
-      a = third(edges.find(v, a));
-      ++steps;
+  std::vector<std::size_t> counted(parts, 0);
+  parallelFor(num_ids, parts, [&](std::size_t begin, std::size_t end, unsigned t) {
+    for (auto v = static_cast<std::uint32_t>(begin); v < end; ++v) {
+      const std::size_t degree = edges.end(v) - edges.begin(v);
+      if (degree == 0)
+        continue;
+      const std::uint32_t start = edges.to(edges.begin(v));
+      std::uint32_t a = start;
+      std::size_t steps = 0;
+      do {
+        a = third(edges.find(v, a));
+        ++steps;
+      }
+      while (a != start && steps <= degree);
+      if (steps != degree) {
+        failures[t] = {v, 3};
+        return;
+      }
+      ++counted[t];
     }
-    while (a != start && steps <= degree);
-    if (steps != degree)
-      return fail("vertex " + std::to_string(v) + " has a pinched link");
-    ++vertices;
-  }
+  });
+  const Failure link_failure = firstFailure();
+  if (link_failure.reason == 3)
+    return fail("vertex " + std::to_string(link_failure.vertex) + " has a pinched link");
+  const std::size_t vertices = std::accumulate(counted.begin(), counted.end(), std::size_t(0));
 
   // One connected component (union-find over the edges' end points).
   std::vector<std::uint32_t> parent(edges.numIds());

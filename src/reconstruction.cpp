@@ -101,7 +101,8 @@ inflateOnce(const Delaunay3D& dt,
   from_solid.initial_solid = std::make_shared<std::vector<char>>(std::move(grown.solid));
   out.result = constrict(dt, from_solid);
   out.cancelled = out.result.status == ConstrictionResult::Status::Cancelled;
-  out.usable = out.result.complete() && detail::isClosedSphere(out.result.triangles, nullptr);
+  out.usable = out.result.complete() &&
+               detail::isClosedSphere(out.result.triangles, nullptr, options.threads);
   if (out.usable)
     out.crossing = detail::linesCrossingMesh(dt, out.result.triangles, lines);
   return out;

@@ -148,3 +148,66 @@ TEST(HullCheck, DiscsAndWhatIsNot)
 }
 
 } // namespace
+
+namespace
+{
+
+/** A closed sphere of rows x columns quads between two poles, consistently
+ * oriented: vertex 0 the north pole, 1 + r * columns + c on ring r. */
+Triangles
+globe(std::uint32_t rows, std::uint32_t columns)
+{
+  auto v = [&](std::uint32_t r, std::uint32_t c) { return 1 + r * columns + c % columns; };
+  const std::uint32_t south = 1 + rows * columns;
+  Triangles t;
+  for (std::uint32_t c = 0; c < columns; ++c) {
+    t.push_back({0, v(0, c), v(0, c + 1)});
+    for (std::uint32_t r = 0; r + 1 < rows; ++r) {
+      t.push_back({v(r, c), v(r + 1, c), v(r + 1, c + 1)});
+      t.push_back({v(r, c), v(r + 1, c + 1), v(r, c + 1)});
+    }
+    t.push_back({south, v(rows - 1, c + 1), v(rows - 1, c)});
+  }
+  return t;
+}
+
+std::string
+whyWith(const Triangles& t, unsigned threads)
+{
+  std::string reason;
+  if (isClosedSphere(t, &reason, threads))
+    return "closed sphere";
+  return reason;
+}
+
+} // namespace
+
+TEST(HullCheck, ThreadsGiveTheSameAnswer)
+{
+  // 22,502 vertices: the per-vertex checks split into several ranges, and
+  // each broken mesh below fails in two ranges; the answer is the failure
+  // at the smaller vertex, as one pass in vertex order finds it.
+  const Triangles sphere = globe(150, 150);
+  const std::size_t n = sphere.size();
+  for (unsigned threads : {1u, 2u, 3u, 4u, 0u})
+    EXPECT_EQ(whyWith(sphere, threads), "closed sphere") << threads;
+
+  Triangles t = sphere;
+  std::swap(t[n - 5][1], t[n - 5][2]); // turned over, far down the vertices
+  t.erase(t.begin() + 1);              // a hole near vertex 0
+  for (unsigned threads : {1u, 2u, 3u, 4u, 0u})
+    EXPECT_EQ(whyWith(t, threads), "an edge with one triangle: not closed") << threads;
+
+  t = sphere;
+  t.erase(t.end() - 2);        // a hole far down
+  std::swap(t[3][1], t[3][2]); // turned over near the start
+  for (unsigned threads : {1u, 2u, 3u, 4u, 0u})
+    EXPECT_EQ(whyWith(t, threads), "a directed edge occurs twice") << threads;
+
+  // Pinched at two vertices: a tetrahedron hung on each.
+  const std::uint32_t apart = 1 + 150 * 150 + 1;
+  t = joined(joined(sphere, tetrahedron(20000, apart, apart + 1, apart + 2)),
+             tetrahedron(700, apart + 3, apart + 4, apart + 5));
+  for (unsigned threads : {1u, 2u, 3u, 4u, 0u})
+    EXPECT_EQ(whyWith(t, threads), "vertex 700 has a pinched link") << threads;
+}
