@@ -435,9 +435,16 @@ Constrictor::run()
     for (std::uint32_t v = 0; v < dt_.numPoints(); ++v)
       if (in_solid[v] && outside[v])
         markOnHull(v);
-    for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
-      if (solid[c] && hullFaces(c))
-        push(c);
+    // Every vertex on the hull already, no continuation and no lines of
+    // sight: the drain would stop at its first entry, so none is made (a
+    // key for each of millions of hull cells).
+    const bool carving_ends_here =
+        hull_vertices_ == dt_.numVertices() && !options_.seen &&
+        !(options_.continuation_threshold > -std::numeric_limits<double>::infinity());
+    if (!carving_ends_here)
+      for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
+        if (solid[c] && hullFaces(c))
+          push(c);
   }
   else {
     // The convex hull: infinite cells are outside from the start.

@@ -40,26 +40,24 @@ hilbertKey3(std::uint32_t x, std::uint32_t y, std::uint32_t z)
   std::uint32_t X[3] = {x, y, z};
   // Skilling's transform from axes to the "transposed" Hilbert index: undo the
   // excess work of the reflections and exchanges from the top bit down...
-  for (std::uint32_t q = 1u << (kBits - 1); q > 1; q >>= 1) {
-    const std::uint32_t p = q - 1;
+  // Without branches: the bits decide at random, so branches mispredict
+  // about half the time (this runs twice per point in the pipeline).
+  for (int bit = kBits - 1; bit > 0; --bit) {
+    const std::uint32_t p = (1u << bit) - 1;
     for (int i = 0; i < 3; ++i) {
-      if (X[i] & q) {
-        X[0] ^= p;
-      }
-      else {
-        const std::uint32_t t = (X[0] ^ X[i]) & p;
-        X[0] ^= t;
-        X[i] ^= t;
-      }
+      const std::uint32_t set = 0u - ((X[i] >> bit) & 1u); // all ones when bit is set
+      // set: X[0] ^= p; not set: exchange the low bits of X[0] and X[i].
+      const std::uint32_t t = (X[0] ^ X[i]) & p & ~set;
+      X[0] ^= (p & set) | t;
+      X[i] ^= t;
     }
   }
   // ...then Gray-encode.
   X[1] ^= X[0];
   X[2] ^= X[1];
   std::uint32_t t = 0;
-  for (std::uint32_t q = 1u << (kBits - 1); q > 1; q >>= 1)
-    if (X[2] & q)
-      t ^= q - 1;
+  for (int bit = kBits - 1; bit > 0; --bit)
+    t ^= ((1u << bit) - 1) & (0u - ((X[2] >> bit) & 1u));
   for (std::uint32_t& v : X)
     v ^= t;
   // Interleave: bit b of X[0], X[1], X[2] become bits 3b+2, 3b+1, 3b.

@@ -48,6 +48,36 @@ TEST(HilbertKey, VisitsA16CubedGridInUnitSteps)
   }
 }
 
+// Every aligned cube of the grid is one stretch of a Hilbert curve, so the
+// 8^3 cells of one at the lowest bits, wherever it lies, are also visited in
+// unit steps: this checks the key down to its last bit.
+TEST(HilbertKey, VisitsSmallCubesAnywhereInUnitSteps)
+{
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<std::uint32_t> corner(0, (1u << 18) - 1);
+  for (int trial = 0; trial < 200; ++trial) {
+    const std::uint32_t base[3] = {corner(rng) << 3, corner(rng) << 3, corner(rng) << 3};
+    std::vector<std::tuple<std::uint64_t, int, int, int>> cells;
+    for (int x = 0; x < 8; ++x)
+      for (int y = 0; y < 8; ++y)
+        for (int z = 0; z < 8; ++z)
+          cells.emplace_back(hilbertKey3(base[0] + std::uint32_t(x),
+                                         base[1] + std::uint32_t(y),
+                                         base[2] + std::uint32_t(z)),
+                             x,
+                             y,
+                             z);
+    std::sort(cells.begin(), cells.end());
+    ASSERT_EQ(std::get<0>(cells.back()) - std::get<0>(cells.front()), 511u) << "one stretch";
+    for (std::size_t i = 1; i < cells.size(); ++i) {
+      const int d = std::abs(std::get<1>(cells[i]) - std::get<1>(cells[i - 1])) +
+                    std::abs(std::get<2>(cells[i]) - std::get<2>(cells[i - 1])) +
+                    std::abs(std::get<3>(cells[i]) - std::get<3>(cells[i - 1]));
+      ASSERT_EQ(d, 1) << "trial " << trial << ", step " << i;
+    }
+  }
+}
+
 // The same in 2D: a 64 x 64 grid on the top bits of the 16-bit range.
 TEST(HilbertKey, VisitsA64SquaredGridInUnitSteps)
 {
