@@ -8,7 +8,9 @@
 #include "parallel.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <queue>
 
 namespace pcl_gamma
@@ -245,24 +247,28 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
 
   out.inside.assign(nc, 0);
   out.confidence.assign(nc, -2.0f);
-  std::vector<char> done(nc, 0);
   BucketQueue queue;
   // An offer no better than one the cell already has for that label is
-  // dropped: it could only ever pop as stale.
-  std::vector<float> best[2] = {std::vector<float>(nc, -3.0f), std::vector<float>(nc, -3.0f)};
+  // dropped: it could only ever pop as stale. Both labels' best side by
+  // side, and a settled cell's at +infinity, which no offer beats: one
+  // array where there were three, a byte a cell less at the flood.
+  constexpr float kDone = std::numeric_limits<float>::infinity();
+  std::vector<std::array<float, 2>> best(nc, {-3.0f, -3.0f});
+  auto done = [&](std::uint32_t c) { return best[c][0] == kDone; };
+  auto finish = [&](std::uint32_t c) { best[c] = {kDone, kDone}; };
   auto offer = [&](std::uint32_t c, bool inside, double confidence) {
-    if (c == kNone || done[c] || !(float(confidence) > best[inside][c])) // done: infinite too
+    if (c == kNone || !(float(confidence) > best[c][inside])) // done (infinite too): never
       return;
-    best[inside][c] = float(confidence);
+    best[c][inside] = float(confidence);
     queue.push(Pending{float(confidence), c, std::uint8_t(inside)});
   };
   auto settle = [&](std::uint32_t c, bool inside, float confidence) {
-    done[c] = 1;
+    finish(c);
     out.inside[c] = inside;
     out.confidence[c] = confidence;
     for (int i = 0; i < 4; ++i) {
       const std::uint32_t n = dt.neighbor(c, i);
-      if (!done[n])
+      if (!done(n))
         offer(n, inside, meetingDepth(sphere[c], radius[c], sphere[n], radius[n]));
     }
     for (int i = 0; i < 4; ++i) {
@@ -277,7 +283,7 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
   if (seen)
     for (std::uint32_t c = 0; c < nc; ++c)
       if ((*seen)[c])
-        done[c] = 1; // before any offer, so none can take them
+        finish(c); // before any offer, so none can take them
   if (seen)
     for (std::uint32_t c = 0; c < nc; ++c)
       if ((*seen)[c])
@@ -285,7 +291,7 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
   for (std::uint32_t c = 0; c < nc; ++c) {
     if (!dt.isInfinite(c))
       continue;
-    done[c] = 1;
+    finish(c);
     const int k = dt.infiniteIndex(c);
     const std::uint32_t b = dt.neighbor(c, k);
     if (!std::isfinite(radius[b])) {
@@ -319,7 +325,7 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
 
   while (!queue.empty()) {
     const Pending e = queue.pop();
-    if (done[e.cell])
+    if (done(e.cell))
       continue;
     settle(e.cell, e.inside != 0, e.confidence);
   }
