@@ -8,6 +8,8 @@
 
 #include "run_program.h"
 
+#include <sys/stat.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -162,6 +164,24 @@ TEST(Program, ThreadsDoNotChangeTheFile)
   EXPECT_GT(one.size(), 1000u);
   EXPECT_EQ(readAll(tmp("t2.ply")), one);
   EXPECT_EQ(readAll(tmp("t0.ply")), one);
+}
+
+// A point file that cannot be seeked (a named pipe) is read through the
+// stream: the same mesh as from the file itself.
+TEST(Program, ReadsAPipe)
+{
+  const std::string input = kData + "/bunny.pcd.xyz";
+  ASSERT_EQ(run("--quiet " + input + " " + tmp("from_file.ply")), 0);
+  const std::string pipe = tmp("points_pipe.xyz");
+  std::remove(pipe.c_str());
+  ASSERT_EQ(mkfifo(pipe.c_str(), 0600), 0);
+  ASSERT_EQ(std::system(("cat " + input + " > " + pipe + " &").c_str()), 0);
+  std::string err;
+  EXPECT_EQ(run("--quiet " + pipe + " " + tmp("from_pipe.ply"), &err), 0) << err;
+  std::remove(pipe.c_str());
+  const std::string from_file = readAll(tmp("from_file.ply"));
+  EXPECT_GT(from_file.size(), 1000u);
+  EXPECT_EQ(readAll(tmp("from_pipe.ply")), from_file);
 }
 
 // --rule picks the selection rule (default cap) and the stats say which.
