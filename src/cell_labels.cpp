@@ -208,10 +208,10 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
   std::vector<std::vector<double>> range_cos(parts);
   parallelFor(nc, parts, [&](std::size_t begin, std::size_t end, unsigned t) {
     std::vector<std::uint32_t>& pole = t == 0 ? pole2 : range_pole[t];
-    std::vector<double>& cos = t == 0 ? pole2_cos : range_cos[t];
+    std::vector<double>& cosines = t == 0 ? pole2_cos : range_cos[t];
     if (t > 0) {
       pole.assign(np, kNone);
-      cos.assign(np, 0.0);
+      cosines.assign(np, 0.0);
     }
     for (auto c = static_cast<std::uint32_t>(begin); c < end; ++c) {
       if (dt.isInfinite(c) || !std::isfinite(radius[c]))
@@ -230,7 +230,7 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
         const double cosine = dot3(e, dir) / ne;
         if (cosine < 0.0 && better(c, pole[p])) {
           pole[p] = c;
-          cos[p] = cosine;
+          cosines[p] = cosine;
         }
       }
     }

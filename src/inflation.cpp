@@ -296,8 +296,8 @@ private:
   std::priority_queue<Candidate> heap_;
   std::vector<char> near_;   // per cell: may fill a dent (the rescue rings)
   std::vector<char> in_set_; // per cell: in the set on trial
-  // Per cell, what the growth asks of each cell it meets, in one byte: one
-  // cache miss where there were one per array and the cell's vertices.
+  // Per cell, what the growth asks of each cell it meets, in one byte
+  // where there were three arrays and a look at the cell's vertices.
   enum : std::uint8_t
   {
     kQueued = 1,   // in the heap
