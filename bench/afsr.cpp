@@ -58,7 +58,8 @@ runAfsr(int argc, char** argv)
     std::fprintf(stderr, "pcl_gamma_bench: afsr: built without CGAL\n");
     return 1;
   }
-  // As pcl_gamma_reconstruct does, so that both programs run alike.
+  // Every freed block kept: at least what pcl_gamma_reconstruct keeps (up
+  // to 64 MiB), so the peer does not pay page faults ours is spared.
   pcl_gamma_bench::keepHeapWarm();
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<double> xyz;

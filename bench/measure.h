@@ -33,8 +33,8 @@ namespace pcl_gamma_bench
  * the system, so that memory is first-touched once (on a VM a page fault can
  * cost 10 us per 4 KiB page): every request from the arenas (M_MMAP_MAX = 0),
  * never trimmed (M_TRIM_THRESHOLD as large as mallopt takes). For delaunay's
- * --warm-heap, and for afsr, as pcl_gamma_reconstruct does the same. Returns
- * false without glibc.
+ * --warm-heap, and for afsr: pcl_gamma_reconstruct keeps blocks up to 64 MiB,
+ * so the peer keeps at least as much. Returns false without glibc.
  */
 inline bool
 keepHeapWarm()
