@@ -50,7 +50,7 @@ using pcl_gamma_bench::rssAnon;
 
 const char* const kUsage =
     "usage:\n"
-    "  pcl_gamma_bench delaunay FILE.xyz [--repeat N] [--vs-cgal] [--warm-heap]\n"
+    "  pcl_gamma_bench delaunay FILE.xyz [--repeat N] [--threads T] [--vs-cgal] [--warm-heap]\n"
     "      Tetrahedrize the points of FILE.xyz and print one JSON line:\n"
     "      {\"tool\":\"pcl_gamma\",\"points\":P,\"cells\":C,\"seconds\":S,\n"
     "       \"bytes_per_point\":B,\"rss_bytes_per_point\":R}\n"
@@ -64,6 +64,8 @@ const char* const kUsage =
     "      --warm-heap: keep freed memory in the heap (glibc: no mmap, no trim), so\n"
     "      that runs after the first reuse memory the process already touched and\n"
     "      do not pay first-touch page faults. Default: off (a cold build).\n"
+    "      --threads T: our build on T threads (0: all; default 1). CGAL's stays\n"
+    "      sequential.\n"
     "  pcl_gamma_bench gen KIND N SEED FILE.xyz\n"
     "      Write N points drawn with std::mt19937_64(SEED). KIND is one of\n"
     "      cube      uniform in [0,1]^3\n"
@@ -412,11 +414,21 @@ runDelaunay(int argc, char** argv)
 {
   std::string path;
   long repeat = 1;
+  long threads = 1;
   bool vs_cgal = false;
   bool warm_heap = false;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--repeat") {
+    if (arg == "--threads") {
+      if (i + 1 >= argc)
+        return fail("delaunay: --threads needs a value");
+      char* end = nullptr;
+      threads = std::strtol(argv[++i], &end, 10);
+      if (end == argv[i] || *end != '\0' || threads < 0 || threads > 255)
+        return fail(std::string("delaunay: --threads must be 0 (all) to 255, got '") + argv[i] +
+                    "'");
+    }
+    else if (arg == "--repeat") {
       if (i + 1 >= argc)
         return fail("delaunay: --repeat needs a value");
       char* end = nullptr;
@@ -468,7 +480,7 @@ runDelaunay(int argc, char** argv)
   Runs ours, cgal;
   ours.rss_growth = forkedRssGrowth([&]() {
     pcl_gamma::Delaunay3D dt;
-    dt.build(xyz.data(), n);
+    dt.build(xyz.data(), n, unsigned(threads));
     return rssAnon();
   });
   if (peer)
@@ -485,7 +497,7 @@ runDelaunay(int argc, char** argv)
     {
       pcl_gamma::Delaunay3D dt;
       const Clock::time_point t0 = Clock::now();
-      const bool ok = dt.build(xyz.data(), n);
+      const bool ok = dt.build(xyz.data(), n, unsigned(threads));
       const double s = secondsSince(t0);
       if (!ok)
         return fail("delaunay: build failed on '" + path + "': " + dt.status().message);

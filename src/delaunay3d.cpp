@@ -8,6 +8,7 @@
 // validate() are in delaunay3d_queries.cpp.
 
 #include "delaunay3d_conflict.h"
+#include "parallel.h"
 #include "spatial_sort.h"
 
 #include <pcl_gamma/delaunay3d.h>
@@ -17,6 +18,7 @@
 #include <cmath>
 #include <cstring>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace pcl_gamma
 {
@@ -36,7 +38,12 @@ constexpr std::uint32_t kDead = 0xffffffffu;    // vertex 0 of a freed cell
 class DelaunayBuilder
 {
 public:
-  explicit DelaunayBuilder(Delaunay3D& t) : t_(t), cells_(t.cells_), conflict_(nullptr, 0) {}
+  DelaunayBuilder(Delaunay3D& t, unsigned threads)
+  : t_(t)
+  , cells_(t.cells_)
+  , conflict_(nullptr, 0)
+  , threads_(std::max(1u, std::min(threads, 255u)))
+  {}
 
   bool
   run();
@@ -87,76 +94,138 @@ private:
   {
     return &cells_[8 * std::size_t(c)];
   }
-  std::uint32_t
-  addCell()
-  {
-    if (!free_.empty()) {
-      const std::uint32_t c = free_.back();
-      free_.pop_back();
-      return c;
-    }
-    if (8 * (num_cells_ + 1) > cells_.size()) {
-      // Grow by 1/8 rather than doubling: memory per point is a goal, and
-      // realloc of a large block moves pages instead of copying them.
-      cells_.resize(cells_.size() + cells_.size() / 8 + 8 * 64);
-    }
-    return static_cast<std::uint32_t>(num_cells_++);
-  }
   void
   link(std::uint32_t c, int i, std::uint32_t n, int j)
   {
     cell(c)[4 + i] = (n << 2) | std::uint32_t(j);
     cell(n)[4 + j] = (c << 2) | std::uint32_t(i);
   }
+  static constexpr std::size_t kLocal = 32; // cavity vertices the edge matrix holds
+  // A pass runs on at least kMinParallel points a thread; at most kMaxPasses
+  // a round; a thread looks for a start cell of its own among kStartSearch.
+  static constexpr std::size_t kMinParallel = 4096;
+  static constexpr int kMaxPasses = 4;
+  static constexpr std::size_t kStartSearch = 4096;
+
+  /** What one thread of the build keeps: its scratch, its spare cells and
+   * where its last insertion was. Worker 0 also does the sequential work. */
+  struct Worker
+  {
+    unsigned zone = 0;      // in a parallel pass: the points and cells it owns
+    std::uint32_t hint = 0; // a live cell to start the next walk from
+    std::uint64_t rng = 0x2545f4914f6cdd1dull;
+    std::vector<std::uint32_t> free;           // freed cells, to be reused first
+    std::size_t block_next = 0, block_end = 0; // fresh cells of its own
+    Delaunay3D::BuildStats stats;
+    // Scratch of one insertion.
+    std::vector<std::uint32_t> conflicts, stack, checked;
+    struct BoundaryFace
+    {
+      std::uint32_t v[4]; // the new cell: the conflict cell with vertex i := p
+      std::uint32_t outer;
+      int i;
+    };
+    std::vector<BoundaryFace> boundary;
+    struct EdgeSlot
+    {
+      std::uint64_t key;
+      std::uint32_t cell_face;
+      std::uint32_t stamp;
+    };
+    std::vector<EdgeSlot> edges;
+    std::vector<std::uint32_t> local;   // point (or N for kInf) -> local index
+    std::uint32_t local_vertex[kLocal]; // local index -> point
+    std::vector<std::uint32_t> pairs = std::vector<std::uint32_t>(kLocal * kLocal, 0); // face + 1
+    std::uint32_t stamp = 0;
+    std::vector<std::uint32_t> failed; // points a parallel pass left for later
+  };
+
   bool
   startTetrahedron(std::vector<std::uint32_t>& order);
+  template <bool kParallel>
   std::uint32_t
-  locate(std::uint32_t p, std::uint32_t start);
+  locate(Worker& w, std::uint32_t p, std::uint32_t start);
+  template <bool kParallel>
+  bool
+  insert(Worker& w, std::uint32_t p, std::uint32_t located);
+  template <bool kParallel>
+  bool
+  insertPoint(Worker& w, std::uint32_t p);
+  template <bool kParallel>
+  bool
+  reserveCells(Worker& w, std::size_t count);
+  std::uint32_t
+  addCell(Worker& w)
+  {
+    if (!w.free.empty()) {
+      const std::uint32_t c = w.free.back();
+      w.free.pop_back();
+      return c;
+    }
+    return static_cast<std::uint32_t>(w.block_next++); // reserveCells() made room
+  }
   void
-  insert(std::uint32_t p, std::uint32_t located);
+  returnBlock(Worker& w)
+  {
+    // The unused rest of its block: dead cells, for compact() to drop.
+    for (; w.block_next < w.block_end; ++w.block_next) {
+      cell(std::uint32_t(w.block_next))[0] = kDead;
+      w.free.push_back(std::uint32_t(w.block_next));
+    }
+  }
+  /** In a parallel pass, may \a w change cell \a v (its 4 vertices)? Only
+   * when each finite vertex is in its zone: then no other thread reads the
+   * cell or its neighbours (they share 3 vertices with it), so the threads
+   * never touch the same cell. */
+  bool
+  owns(const Worker& w, const std::uint32_t* v) const
+  {
+    if (v[0] == kDead)
+      return false;
+    for (int i = 0; i < 4; ++i) {
+      const std::uint32_t u = v[i] & ~kMark;
+      if (u != kInf && zone_[u] != w.zone)
+        return false;
+    }
+    return true;
+  }
+  /** Undoes the marks of an insertion that cannot go on. */
   void
-  compact();
+  abandon(Worker& w)
+  {
+    for (const std::uint32_t c : w.conflicts)
+      cell(c)[0] &= ~kMark;
+    for (const std::uint32_t c : w.checked)
+      cell(c)[1] &= ~kChecked;
+    w.checked.clear();
+  }
+  void
+  insertParallel(std::vector<std::uint32_t>& points, std::size_t end);
+  void
+  parallelPass(std::vector<std::uint32_t>& points, std::uint32_t shift, std::size_t end);
   void
   mergeDuplicate(std::uint32_t p, std::uint32_t located, int j);
-  std::uint32_t
-  randomFace()
+  void
+  compact();
+  static std::uint32_t
+  randomFace(Worker& w)
   {
     // xorshift: a cheap deterministic choice of the first face to test, which
     // is what keeps the visibility walk from cycling (Devillers et al. 2002).
-    rng_ ^= rng_ << 13;
-    rng_ ^= rng_ >> 7;
-    rng_ ^= rng_ << 17;
-    return static_cast<std::uint32_t>(rng_ & 3u);
+    w.rng ^= w.rng << 13;
+    w.rng ^= w.rng >> 7;
+    w.rng ^= w.rng << 17;
+    return static_cast<std::uint32_t>(w.rng & 3u);
   }
 
   Delaunay3D& t_;
   Delaunay3D::BigArray<std::uint32_t>& cells_;
-  std::size_t num_cells_ = 0;
+  std::size_t num_cells_ = 0; // cells handed out to the workers' blocks
   detail::ConflictTest conflict_;
-  std::uint64_t rng_ = 0x2545f4914f6cdd1dull;
-  std::uint32_t hint_ = 0;
-
-  // Scratch of one insertion.
-  struct BoundaryFace
-  {
-    std::uint32_t v[4]; // the new cell: the conflict cell with vertex i := p
-    std::uint32_t outer;
-    int i;
-  };
-  std::vector<std::uint32_t> conflicts_, stack_, free_, checked_;
-  std::vector<BoundaryFace> boundary_;
-  struct EdgeSlot
-  {
-    std::uint64_t key;
-    std::uint32_t cell_face;
-    std::uint32_t stamp;
-  };
-  std::vector<EdgeSlot> edges_;
-  static constexpr std::size_t kLocal = 32;
-  std::vector<std::uint32_t> local_;   // point (or N for kInf) -> local index
-  std::uint32_t local_vertex_[kLocal]; // local index -> point
-  std::vector<std::uint32_t> pairs_ = std::vector<std::uint32_t>(kLocal * kLocal, 0); // face + 1
-  std::uint32_t stamp_ = 0;
+  unsigned threads_ = 1;
+  std::vector<Worker> workers_;
+  std::vector<std::uint32_t> curve_key_; // insertion rank -> Hilbert key (top 32 bits)
+  std::vector<std::uint8_t> zone_;       // insertion rank -> zone of the current pass
   std::unordered_map<std::uint32_t, std::uint32_t> relabeled_; // vertex -> earlier duplicate
   std::vector<std::uint32_t> order_;                           // insertion rank -> input index
   detail::FlatArray<double> sorted_;                           // the points in insertion order
@@ -205,13 +274,15 @@ DelaunayBuilder::startTetrahedron(std::vector<std::uint32_t>& order)
   // Cell 0 is finite; cell 1 + i is the infinite cell behind face i. It is
   // cell 0 with vertex i replaced by kInf and two others swapped, so that kInf
   // acts as a point beyond the face (positive orientation).
-  const std::uint32_t c0 = addCell();
+  Worker& w0 = workers_[0];
+  reserveCells<false>(w0, 5);
+  const std::uint32_t c0 = addCell(w0);
   std::memcpy(cell(c0), v, sizeof v);
   for (int i = 0; i < 4; ++i) {
     std::uint32_t w[4] = {v[0], v[1], v[2], v[3]};
     w[i] = kInf;
     std::swap(w[(i + 1) % 4], w[(i + 2) % 4]);
-    std::memcpy(cell(addCell()), w, sizeof w);
+    std::memcpy(cell(addCell(w0)), w, sizeof w);
   }
   // Adjacency of the five cells by matching faces (each face is a vertex set).
   for (std::uint32_t c = 0; c < 5; ++c)
@@ -225,28 +296,61 @@ DelaunayBuilder::startTetrahedron(std::vector<std::uint32_t>& order)
           if (shared == 3)
             link(c, i, d, j);
         }
-  hint_ = c0;
+  w0.hint = c0;
   return true;
 }
 
+template <bool kParallel>
+bool
+DelaunayBuilder::reserveCells(Worker& w, std::size_t count)
+{
+  if (w.free.size() + (w.block_end - w.block_next) >= count)
+    return true;
+  // A new block; what is left of the old one is freed.
+  returnBlock(w);
+  const std::size_t size = std::max<std::size_t>(count, 1024);
+  if (kParallel) {
+    // The array cannot grow while threads use it: the pass's caller made it
+    // large enough for most, and an insertion that finds it full is left
+    // for later.
+    const std::size_t first = __atomic_fetch_add(&num_cells_, size, __ATOMIC_RELAXED);
+    if (8 * (first + size) > cells_.size())
+      return false; // the counter stays past the end: every later request fails too
+    w.block_next = first;
+    w.block_end = first + size;
+    return true;
+  }
+  if (8 * (num_cells_ + size) > cells_.size()) {
+    // Grow by 1/8 rather than doubling: memory per point is a goal, and
+    // realloc of a large block moves pages instead of copying them.
+    cells_.resize(std::max(8 * (num_cells_ + size), cells_.size() + cells_.size() / 8));
+  }
+  w.block_next = num_cells_;
+  w.block_end = num_cells_ += size;
+  return true;
+}
+
+template <bool kParallel>
 std::uint32_t
-DelaunayBuilder::locate(std::uint32_t p, std::uint32_t start)
+DelaunayBuilder::locate(Worker& w, std::uint32_t p, std::uint32_t start)
 {
   std::uint32_t c = start;
   for (int i = 0; i < 4; ++i)
     if (cell(c)[i] == kInf)
       c = cell(c)[4 + i] >> 2; // start from the finite cell behind the hull face
+  if (kParallel && !owns(w, cell(c)))
+    return Delaunay3D::kNone;
   std::uint32_t previous = Delaunay3D::kNone;
   const double* q = pt(p);
   for (;;) {
-    ++t_.stats_.walk_steps;
+    ++w.stats.walk_steps;
     const std::uint32_t* v = cell(c);
     if (v[0] == kInf || v[1] == kInf || v[2] == kInf || v[3] == kInf)
       return c; // entered through its hull face: p is beyond it
     for (int i = 0; i < 4; ++i)
       __builtin_prefetch(cell(v[4 + i] >> 2)); // the next cell is one of these
     const double* x[4] = {pt(v[0]), pt(v[1]), pt(v[2]), pt(v[3])};
-    const std::uint32_t r = randomFace();
+    const std::uint32_t r = randomFace(w);
     bool moved = false;
     for (std::uint32_t k = 0; k < 4; ++k) {
       const std::uint32_t i = (r + k) & 3u;
@@ -258,6 +362,8 @@ DelaunayBuilder::locate(std::uint32_t p, std::uint32_t start)
       const int o = conflict_.orient(x[0], x[1], x[2], x[3]);
       x[i] = save;
       if (o < 0) {
+        if (kParallel && !owns(w, cell(n)))
+          return Delaunay3D::kNone; // the walk leaves the zone
         previous = c;
         c = n;
         moved = true;
@@ -269,20 +375,21 @@ DelaunayBuilder::locate(std::uint32_t p, std::uint32_t start)
   }
 }
 
-void
-DelaunayBuilder::insert(std::uint32_t p, std::uint32_t located)
+template <bool kParallel>
+bool
+DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
 {
   // 1. The conflict region: cells whose (perturbed) circumsphere contains p.
   //    It is connected and contains the located cell.
-  conflicts_.clear();
-  boundary_.clear();
-  stack_.clear();
+  w.conflicts.clear();
+  w.boundary.clear();
+  w.stack.clear();
   cell(located)[0] |= kMark;
-  conflicts_.push_back(located);
-  stack_.push_back(located);
-  while (!stack_.empty()) {
-    const std::uint32_t c = stack_.back();
-    stack_.pop_back();
+  w.conflicts.push_back(located);
+  w.stack.push_back(located);
+  while (!w.stack.empty()) {
+    const std::uint32_t c = w.stack.back();
+    w.stack.pop_back();
     // The neighbours are likely cache misses: start all four loads at once.
     for (int i = 0; i < 4; ++i)
       __builtin_prefetch(cell(cell(c)[4 + i] >> 2));
@@ -294,16 +401,20 @@ DelaunayBuilder::insert(std::uint32_t p, std::uint32_t located)
         continue;
       if (!(nv[1] & kChecked)) {
         if (conflict_.inConflict(nv, p)) {
+          if (kParallel && !owns(w, nv)) {
+            abandon(w); // the cavity leaves the zone: insert p later
+            return false;
+          }
           nv[0] |= kMark;
-          conflicts_.push_back(n);
-          stack_.push_back(n);
+          w.conflicts.push_back(n);
+          w.stack.push_back(n);
           continue;
         }
         nv[1] |= kChecked; // not in conflict: do not test it again via another face
-        checked_.push_back(n);
+        w.checked.push_back(n);
       }
       {
-        BoundaryFace f;
+        Worker::BoundaryFace f;
         const std::uint32_t* cv = cell(c);
         f.v[0] = cv[0] & ~kMark;
         f.v[1] = cv[1];
@@ -312,20 +423,23 @@ DelaunayBuilder::insert(std::uint32_t p, std::uint32_t located)
         f.v[i] = p;
         f.outer = adj;
         f.i = i;
-        boundary_.push_back(f);
+        w.boundary.push_back(f);
       }
     }
   }
 
-  for (const std::uint32_t c : checked_)
-    cell(c)[1] &= ~kChecked;
-  checked_.clear();
-
   // 2. One new cell per boundary face, joining it to p; the conflict slots
   //    are reused first.
-  const std::size_t nb = boundary_.size();
-  t_.stats_.conflict_cells += conflicts_.size();
-  t_.stats_.new_cells += nb;
+  const std::size_t nb = w.boundary.size();
+  if (!reserveCells<kParallel>(w, nb > w.conflicts.size() ? nb - w.conflicts.size() : 0)) {
+    abandon(w); // no room left in this pass
+    return false;
+  }
+  for (const std::uint32_t c : w.checked)
+    cell(c)[1] &= ~kChecked;
+  w.checked.clear();
+  w.stats.conflict_cells += w.conflicts.size();
+  w.stats.new_cells += nb;
   // New cells through p are neighbours when they share an edge of the cavity
   // boundary. Edges are keyed by local indices of the boundary vertices (a
   // sparse set: no clearing between insertions) in a small matrix; cavities
@@ -333,23 +447,23 @@ DelaunayBuilder::insert(std::uint32_t p, std::uint32_t located)
   std::size_t nverts = 0;
   for (std::size_t b = 0; b < nb && nverts <= kLocal; ++b)
     for (int j = 0; j < 4; ++j) {
-      const std::uint32_t v = boundary_[b].v[j];
-      if (j == boundary_[b].i)
+      const std::uint32_t v = w.boundary[b].v[j];
+      if (j == w.boundary[b].i)
         continue;
-      const std::size_t key = v == kInf ? local_.size() - 1 : v;
-      // local_ is never cleared, so l may be stale, even >= kLocal: once the
+      const std::size_t key = v == kInf ? w.local.size() - 1 : v;
+      // w.local is never cleared, so l may be stale, even >= kLocal: once the
       // count passes kLocal the hash is used and the count no longer matters.
-      const std::uint32_t l = local_[key];
-      if (l >= nverts || l >= kLocal || local_vertex_[l] != key) {
+      const std::uint32_t l = w.local[key];
+      if (l >= nverts || l >= kLocal || w.local_vertex[l] != key) {
         if (nverts < kLocal)
-          local_vertex_[nverts] = static_cast<std::uint32_t>(key);
-        local_[key] = static_cast<std::uint32_t>(nverts++);
+          w.local_vertex[nverts] = static_cast<std::uint32_t>(key);
+        w.local[key] = static_cast<std::uint32_t>(nverts++);
       }
     }
   const bool use_matrix = nverts <= kLocal;
-  if (++stamp_ == 0) { // stamps wrapped: forget every slot
-    std::fill(edges_.begin(), edges_.end(), EdgeSlot{0, 0, 0});
-    stamp_ = 1;
+  if (++w.stamp == 0) { // stamps wrapped: forget every slot
+    std::fill(w.edges.begin(), w.edges.end(), Worker::EdgeSlot{0, 0, 0});
+    w.stamp = 1;
   }
   std::uint64_t mask = 0;
   if (!use_matrix) {
@@ -358,15 +472,15 @@ DelaunayBuilder::insert(std::uint32_t p, std::uint32_t located)
       table <<= 1;
     // Only the first `table` slots are used, so a small cavity stays in cache
     // even after a large one grew the array.
-    if (edges_.size() < table)
-      edges_.resize(table, EdgeSlot{0, 0, 0});
+    if (w.edges.size() < table)
+      w.edges.resize(table, Worker::EdgeSlot{0, 0, 0});
     mask = table - 1;
   }
 
   std::uint32_t last = 0;
   for (std::size_t b = 0; b < nb; ++b) {
-    const BoundaryFace& f = boundary_[b];
-    const std::uint32_t nc = b < conflicts_.size() ? conflicts_[b] : addCell();
+    const Worker::BoundaryFace& f = w.boundary[b];
+    const std::uint32_t nc = b < w.conflicts.size() ? w.conflicts[b] : addCell(w);
     std::memcpy(cell(nc), f.v, sizeof f.v);
     link(nc, f.i, f.outer >> 2, int(f.outer & 3u));
     // Face k of nc (k != i) contains p and the two vertices other than k, i.
@@ -380,14 +494,14 @@ DelaunayBuilder::insert(std::uint32_t p, std::uint32_t located)
           e[m++] = f.v[j];
       const std::uint32_t cell_face = (nc << 2) | std::uint32_t(k);
       if (use_matrix) {
-        std::uint32_t la = local_[e[0] == kInf ? local_.size() - 1 : e[0]];
-        std::uint32_t lb = local_[e[1] == kInf ? local_.size() - 1 : e[1]];
+        std::uint32_t la = w.local[e[0] == kInf ? w.local.size() - 1 : e[0]];
+        std::uint32_t lb = w.local[e[1] == kInf ? w.local.size() - 1 : e[1]];
         if (la > lb)
           std::swap(la, lb);
         // Each boundary edge comes exactly twice (the boundary is a closed
         // surface): the first stores its face, the second links and empties
         // the slot, so the matrix is clean again after every insertion.
-        std::uint32_t& slot = pairs_[la * kLocal + lb];
+        std::uint32_t& slot = w.pairs[la * kLocal + lb];
         if (slot == 0) {
           slot = cell_face + 1;
         }
@@ -403,9 +517,9 @@ DelaunayBuilder::insert(std::uint32_t p, std::uint32_t located)
       const std::uint64_t key = (std::uint64_t(e[0]) << 32) | e[1];
       std::uint64_t h = (key * 0x9e3779b97f4a7c15ull) >> 40;
       for (;; ++h) {
-        EdgeSlot& es = edges_[h & mask];
-        if (es.stamp != stamp_) {
-          es = EdgeSlot{key, cell_face, stamp_};
+        Worker::EdgeSlot& es = w.edges[h & mask];
+        if (es.stamp != w.stamp) {
+          es = Worker::EdgeSlot{key, cell_face, w.stamp};
           break;
         }
         if (es.key == key) {
@@ -419,21 +533,162 @@ DelaunayBuilder::insert(std::uint32_t p, std::uint32_t located)
   }
   // A cavity with many interior edges can have more cells than faces on its
   // boundary (rare, near co-spherical input): free the spare slots.
-  for (std::size_t b = nb; b < conflicts_.size(); ++b) {
-    cell(conflicts_[b])[0] = kDead;
-    free_.push_back(conflicts_[b]);
+  for (std::size_t b = nb; b < w.conflicts.size(); ++b) {
+    cell(w.conflicts[b])[0] = kDead;
+    w.free.push_back(w.conflicts[b]);
   }
-  hint_ = last;
+  w.hint = last;
+  return true;
+}
+
+template <bool kParallel>
+bool
+DelaunayBuilder::insertPoint(Worker& w, std::uint32_t p)
+{
+  const std::uint32_t c = locate<kParallel>(w, p, w.hint);
+  if (c == Delaunay3D::kNone)
+    return false;
+  const std::uint32_t* v = cell(c);
+  int same = -1;
+  if (v[0] != kInf && v[1] != kInf && v[2] != kInf && v[3] != kInf)
+    for (int j = 0; j < 4 && same < 0; ++j)
+      if (samePoint(v[j], p))
+        same = j;
+  if (same < 0)
+    return insert<kParallel>(w, p, c);
+  if (kParallel)
+    return false; // duplicates are merged by the sequential part
+  mergeDuplicate(p, c, same);
+  return true;
+}
+
+void
+DelaunayBuilder::insertParallel(std::vector<std::uint32_t>& points, std::size_t end)
+{
+  // A pass splits the points in zones along the curve, one per thread; a
+  // thread inserts a point only where every cell it changes is its own, and
+  // leaves the others for the next pass, whose zone borders are elsewhere
+  // on the curve (HXT: Marot, Pellerin & Remacle 2019). The rest, near every
+  // border, go in one by one. The tetrahedrization is the same whatever the
+  // order of insertion: the perturbation makes it unique.
+  zone_.resize(end);
+  for (unsigned t = 1; t < threads_; ++t)
+    if (workers_[t].local.empty())
+      workers_[t].local.assign(t_.numPoints() + 1, 0);
+  std::uint32_t shift = 0;
+  for (int pass = 0; pass < kMaxPasses && points.size() >= kMinParallel * threads_; ++pass) {
+    parallelPass(points, shift, end);
+    shift += 0x9e3779b9u; // the golden ratio of the curve's length
+  }
+}
+
+void
+DelaunayBuilder::parallelPass(std::vector<std::uint32_t>& points,
+                              std::uint32_t shift,
+                              std::size_t end)
+{
+  // The points along the curve started at key -shift (a rotation of their
+  // order, which is by key), cut into equal parts between distinct keys.
+  const std::size_t m = points.size();
+  auto key = [&](std::uint32_t p) { return std::uint32_t(curve_key_[p] + shift); };
+  const std::uint32_t wrap = 0u - shift;
+  const std::size_t turn = std::size_t(
+      std::partition_point(
+          points.begin(), points.end(), [&](std::uint32_t p) { return curve_key_[p] < wrap; }) -
+      points.begin());
+  std::vector<std::uint32_t> seq(points.begin() + std::ptrdiff_t(turn), points.end());
+  seq.insert(seq.end(), points.begin(), points.begin() + std::ptrdiff_t(turn));
+  std::vector<std::size_t> cut(threads_ + 1, m);
+  std::vector<std::uint64_t> border(threads_ + 1, std::uint64_t(1) << 32);
+  cut[0] = 0;
+  border[0] = 0;
+  for (unsigned t = 1; t < threads_; ++t) {
+    std::size_t i = std::max(cut[t - 1], m * t / threads_);
+    while (i > 0 && i < m && key(seq[i]) == key(seq[i - 1]))
+      ++i;
+    cut[t] = i;
+    border[t] = i < m ? key(seq[i]) : std::uint64_t(1) << 32;
+  }
+  // Every vertex so far and every point of the pass in its zone.
+  detail::parallelFor(end, threads_, [&](std::size_t begin, std::size_t stop, unsigned) {
+    for (std::size_t r = begin; r < stop; ++r) {
+      const std::uint32_t k = key(std::uint32_t(r));
+      unsigned z = 0;
+      while (z + 1 < threads_ && k >= border[z + 1])
+        ++z;
+      zone_[r] = std::uint8_t(z);
+    }
+  });
+  // Room for every new cell: the array cannot grow during the pass.
+  const std::size_t room = num_cells_ + 8 * m + 2048 * threads_;
+  if (cells_.size() < 8 * room)
+    cells_.resize(8 * room);
+  // Each thread starts from a cell of its own near its first point.
+  std::vector<char> started(threads_, 0);
+  for (unsigned t = 0; t < threads_; ++t) {
+    if (cut[t] == cut[t + 1])
+      continue;
+    Worker& w = workers_[t];
+    std::uint32_t c = locate<false>(workers_[0], seq[cut[t]], workers_[0].hint);
+    std::vector<std::uint32_t> queue(1, c);
+    std::unordered_set<std::uint32_t> seen(queue.begin(), queue.end());
+    for (std::size_t q = 0; q < queue.size() && q < kStartSearch; ++q) {
+      c = queue[q];
+      if (owns(w, cell(c))) {
+        w.hint = c;
+        started[t] = 1;
+        break;
+      }
+      for (int i = 0; i < 4; ++i) {
+        const std::uint32_t n = cell(c)[4 + i] >> 2;
+        if (seen.insert(n).second)
+          queue.push_back(n);
+      }
+    }
+  }
+  const std::size_t before = num_cells_;
+  detail::parallelFor(
+      threads_,
+      threads_,
+      [&](std::size_t t, std::size_t, unsigned) {
+        Worker& w = workers_[t];
+        w.failed.clear();
+        for (std::size_t i = cut[t]; i < cut[t + 1]; ++i) {
+          if (started[t] && insertPoint<true>(w, seq[i]))
+            ++w.stats.parallel_points;
+          else
+            w.failed.push_back(seq[i]);
+        }
+      },
+      1);
+  // Blocks were handed out in sequence up to the first that did not fit.
+  num_cells_ = before;
+  for (unsigned t = 0; t < threads_; ++t) {
+    num_cells_ = std::max(num_cells_, workers_[t].block_end);
+    if (started[t])
+      workers_[0].hint = workers_[t].hint; // alive: no other thread changed it
+  }
+  points.clear();
+  for (const Worker& w : workers_)
+    points.insert(points.end(), w.failed.begin(), w.failed.end());
+  std::sort(points.begin(), points.end());
 }
 
 void
 DelaunayBuilder::compact()
 {
   // Fill each free slot with the last live cell and fix the back pointers.
-  std::sort(free_.begin(), free_.end());
+  std::vector<std::uint32_t> spare;
+  for (Worker& w : workers_) {
+    returnBlock(w);
+    spare.insert(spare.end(), w.free.begin(), w.free.end());
+    w.free.clear();
+    w.free.shrink_to_fit();
+  }
+  std::sort(spare.begin(), spare.end());
   std::size_t live_end = num_cells_;
   auto dead = [&](std::size_t c) { return cells_[8 * c] == kDead; };
-  for (const std::uint32_t f : free_) {
+  for (const std::uint32_t f : spare) {
     while (live_end > 0 && dead(live_end - 1))
       --live_end;
     if (f >= live_end)
@@ -450,7 +705,7 @@ DelaunayBuilder::compact()
   while (live_end > 0 && dead(live_end - 1))
     --live_end;
   num_cells_ = live_end;
-  free_.clear();
+  spare.clear();
   cells_.resize(8 * num_cells_);
   cells_.shrink_to_fit();
 }
@@ -469,13 +724,14 @@ DelaunayBuilder::mergeDuplicate(std::uint32_t p, std::uint32_t located, int j)
   // perturbation depends on coordinates only, so relabelling keeps the
   // tetrahedrization Delaunay. Walk the star of v through faces containing v.
   t_.duplicates_.emplace_back(order_[v], order_[p]);
+  Worker& w = workers_[0];
   relabeled_[order_[v]] = order_[p];
-  stack_.assign(1, located);
-  conflicts_.assign(1, located);
+  w.stack.assign(1, located);
+  w.conflicts.assign(1, located);
   cell(located)[0] |= kMark;
-  while (!stack_.empty()) {
-    std::uint32_t* cv = cell(stack_.back());
-    stack_.pop_back();
+  while (!w.stack.empty()) {
+    std::uint32_t* cv = cell(w.stack.back());
+    w.stack.pop_back();
     for (int i = 0; i < 4; ++i)
       if ((cv[i] & ~kMark) == v)
         cv[i] = (cv[i] & kMark) | p;
@@ -486,11 +742,11 @@ DelaunayBuilder::mergeDuplicate(std::uint32_t p, std::uint32_t located, int j)
       if (cell(n)[0] & kMark)
         continue;
       cell(n)[0] |= kMark;
-      conflicts_.push_back(n);
-      stack_.push_back(n);
+      w.conflicts.push_back(n);
+      w.stack.push_back(n);
     }
   }
-  for (const std::uint32_t c : conflicts_)
+  for (const std::uint32_t c : w.conflicts)
     cell(c)[0] &= ~kMark;
 }
 
@@ -515,7 +771,10 @@ DelaunayBuilder::run()
   // vertex ids: points that are close in space are then close in memory,
   // which is where most of the time goes (cache misses). Ids are mapped back
   // to input indices at the end.
-  order_ = detail::brioHilbertOrder(xyz, n);
+  std::vector<std::size_t> rounds;
+  order_ = detail::brioHilbertOrder(xyz, n, curve_key_, rounds);
+  if (threads_ < 2)
+    curve_key_ = {};
   sorted_.resize(3 * n);
   for (std::size_t r = 0; r < n; ++r)
     std::memcpy(&sorted_[3 * r], &xyz[3 * std::size_t(order_[r])], 3 * sizeof(double));
@@ -523,29 +782,37 @@ DelaunayBuilder::run()
   std::vector<std::uint32_t> order(n);
   for (std::size_t r = 0; r < n; ++r)
     order[r] = static_cast<std::uint32_t>(r);
-  local_.assign(n + 1, 0);
+  workers_.resize(threads_);
+  for (unsigned t = 0; t < threads_; ++t)
+    workers_[t].zone = t;
+  workers_[0].local.assign(n + 1, 0);
   // Surface samples give about 6 cells per point, uniform volumes 6.8
   // (24 pi^2 / 35 finite ones, plus the hull). Start with the smaller; growth
   // and the final trim are cheap (see FlatArray).
   cells_.resize(8 * (n * 6 + 64));
   if (!startTetrahedron(order))
     return false;
-  std::size_t inserted = 4;
-  for (const std::uint32_t p : order) {
-    const std::uint32_t c = locate(p, hint_);
-    const std::uint32_t* v = cell(c);
-    int same = -1;
-    if (v[0] != kInf && v[1] != kInf && v[2] != kInf && v[3] != kInf)
-      for (int j = 0; j < 4 && same < 0; ++j)
-        if (samePoint(v[j], p))
-          same = j;
-    if (same >= 0) {
-      mergeDuplicate(p, c, same);
-      continue;
-    }
-    insert(p, c);
-    ++inserted;
+  // Round by round of the BRIO order (ranks [rounds[k], rounds[k + 1])); the
+  // large rounds in parallel.
+  rounds.push_back(n);
+  std::size_t next = 0;
+  std::vector<std::uint32_t> points;
+  for (std::size_t k = 0; k + 1 < rounds.size(); ++k) {
+    points.clear();
+    while (next < order.size() && order[next] < rounds[k + 1])
+      points.push_back(order[next++]);
+    if (threads_ > 1 && points.size() >= kMinParallel * threads_)
+      insertParallel(points, rounds[k + 1]);
+    for (const std::uint32_t p : points)
+      insertPoint<false>(workers_[0], p);
   }
+  for (const Worker& w : workers_) {
+    t_.stats_.walk_steps += w.stats.walk_steps;
+    t_.stats_.conflict_cells += w.stats.conflict_cells;
+    t_.stats_.new_cells += w.stats.new_cells;
+    t_.stats_.parallel_points += w.stats.parallel_points;
+  }
+  const std::size_t inserted = n - t_.duplicates_.size();
   compact();
   // Back to input indices. The look-ups into order_ are scattered: fetch
   // those of a cell a few cells ahead.
@@ -572,7 +839,7 @@ DelaunayBuilder::run()
 }
 
 bool
-Delaunay3D::build(const double* xyz, std::size_t n)
+Delaunay3D::build(const double* xyz, std::size_t n, unsigned threads)
 {
   coords_.assign(xyz, xyz + 3 * n);
   coords_.shrink_to_fit();
@@ -582,7 +849,7 @@ Delaunay3D::build(const double* xyz, std::size_t n)
   stats_ = BuildStats{};
   status_ = DelaunayStatus{};
   status_.points = n;
-  DelaunayBuilder builder(*this);
+  DelaunayBuilder builder(*this, detail::threadCount(threads));
   return builder.run();
 }
 

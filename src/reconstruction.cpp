@@ -200,7 +200,7 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
   }
   Delaunay3D dt;
   Clock::time_point t0 = Clock::now();
-  const bool built = dt.build(xyz, n);
+  const bool built = dt.build(xyz, n, options.threads);
   // The later stages walk from cell to neighbour: keep neighbours in cache.
   if (built)
     dt.sortCells(options.threads);

@@ -126,7 +126,10 @@ radixSortByTopBits(std::pair<std::uint64_t, std::uint32_t>* a,
  * size, from the small first round to the last one holding 7/8 of the
  * points; each round is sorted along the curve. */
 std::vector<std::uint32_t>
-brioOrder(std::vector<std::pair<std::uint64_t, std::uint32_t>>& keyed, std::uint64_t seed)
+brioOrder(std::vector<std::pair<std::uint64_t, std::uint32_t>>& keyed,
+          std::uint64_t seed,
+          std::vector<std::uint32_t>* curve_keys = nullptr,
+          std::vector<std::size_t>* round_starts = nullptr)
 {
   const std::size_t n = keyed.size();
   std::uint64_t state = seed;
@@ -137,11 +140,18 @@ brioOrder(std::vector<std::pair<std::uint64_t, std::uint32_t>>& keyed, std::uint
   while (end > 0) {
     const std::size_t begin = end > 1000 ? end / 8 : 0;
     radixSortByTopBits(&keyed[begin], &scratch[begin], end - begin);
+    if (round_starts)
+      round_starts->insert(round_starts->begin(), begin);
     end = begin;
   }
   std::vector<std::uint32_t> order(n);
   for (std::size_t i = 0; i < n; ++i)
     order[i] = keyed[i].second;
+  if (curve_keys) {
+    curve_keys->resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      (*curve_keys)[i] = std::uint32_t(keyed[i].first >> 31); // the bits the sort looks at
+  }
   return order;
 }
 
@@ -192,6 +202,20 @@ brioHilbertOrder(const double* xyz, std::size_t n, std::uint64_t seed)
     return {};
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed = hilbertKeyed(xyz, n);
   return brioOrder(keyed, seed);
+}
+
+std::vector<std::uint32_t>
+brioHilbertOrder(const double* xyz,
+                 std::size_t n,
+                 std::vector<std::uint32_t>& curve_keys,
+                 std::vector<std::size_t>& round_starts)
+{
+  curve_keys.clear();
+  round_starts.clear();
+  if (n == 0)
+    return {};
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed = hilbertKeyed(xyz, n);
+  return brioOrder(keyed, 0x9e3779b97f4a7c15ull, &curve_keys, &round_starts);
 }
 
 std::vector<std::uint32_t>

@@ -17,6 +17,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <iostream>
 #include <random>
 #include <set>
 #include <string>
@@ -121,6 +122,67 @@ TEST(Threads, TheResultDoesNotDependOnThem)
     EXPECT_EQ(b.status.unfold_flips, a.status.unfold_flips);
     EXPECT_EQ(b.triangles, a.triangles);
     EXPECT_EQ(b.volume, a.volume);
+  }
+}
+
+} // namespace
+
+namespace
+{
+
+/** A uniform random cube, a lattice (co-spherical everywhere) and a bumpy
+ * sphere with every tenth point repeated. */
+std::vector<std::vector<double>>
+parallelInputs()
+{
+  std::vector<std::vector<double>> out;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> cube(3 * 40000);
+  for (double& x : cube)
+    x = u(rng);
+  out.push_back(cube);
+  std::vector<double> lattice;
+  for (int i = 0; i < 30; ++i)
+    for (int j = 0; j < 30; ++j)
+      for (int k = 0; k < 30; ++k)
+        lattice.insert(lattice.end(), {double(i), double(j), double(k)});
+  out.push_back(lattice);
+  std::vector<double> bumpy = bumpySphere(36000, 3);
+  for (std::size_t i = 0; i < 36000; i += 10)
+    bumpy.insert(bumpy.end(), {bumpy[3 * i], bumpy[3 * i + 1], bumpy[3 * i + 2]});
+  out.push_back(bumpy);
+  return out;
+}
+
+TEST(ParallelDelaunay, TheSameTetrahedrizationAsOneThread)
+{
+  const std::vector<std::vector<double>> inputs = parallelInputs();
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    SCOPED_TRACE(k);
+    const std::vector<double>& xyz = inputs[k];
+    pcl_gamma::Delaunay3D one;
+    ASSERT_TRUE(one.build(xyz.data(), xyz.size() / 3, 1));
+    EXPECT_EQ(one.buildStats().parallel_points, 0u);
+    one.sortCells(1);
+    for (const unsigned threads : {2u, 3u, 4u}) {
+      SCOPED_TRACE(threads);
+      pcl_gamma::Delaunay3D many;
+      ASSERT_TRUE(many.build(xyz.data(), xyz.size() / 3, threads));
+      std::string why;
+      EXPECT_TRUE(many.validate(&why)) << why;
+      // Most points go in on the threads; the rest, near the zones' borders,
+      // one by one. Only the last round (7/8 of the points) is large enough
+      // here. Measured: 0.69-0.72 of the points on 2 threads, 0.56-0.58 on
+      // 3 and 0.44-0.60 on 4.
+      const std::size_t n = xyz.size() / 3;
+      EXPECT_GT(many.buildStats().parallel_points, threads == 2 ? n * 3 / 5 : n * 2 / 5)
+          << many.buildStats().parallel_points << " of " << n;
+      EXPECT_EQ(many.numVertices(), one.numVertices());
+      EXPECT_EQ(many.duplicates(), one.duplicates());
+      many.sortCells(threads);
+      EXPECT_EQ(rows(many), rows(one)) << "sortCells must give the same cells and order";
+    }
   }
 }
 

@@ -64,9 +64,15 @@ public:
   Delaunay3D() = default;
 
   /** \brief Build the tetrahedrization of \a n points given as x,y,z triples.
-   * The coordinates are copied. Returns status().ok(). */
+   * The coordinates are copied. Returns status().ok().
+   *
+   * \a threads (0: one per hardware thread) insert the points of the large
+   * rounds in parallel, each in a zone of its own along the curve. The
+   * tetrahedrization is the same for any number (it is unique given the
+   * perturbation), but the cells' ids and the order of the vertices in a
+   * cell are not: sortCells() makes them so. */
   bool
-  build(const double* xyz, std::size_t n);
+  build(const double* xyz, std::size_t n, unsigned threads = 1);
 
   /** \brief Convenience overload for a flat x,y,z array. */
   bool
@@ -235,15 +241,19 @@ public:
 
   /**
    * \brief Renumber the cells along a Hilbert curve through the points: in
-   * the order of whichever of their vertices comes first on it (ties keep
-   * their order).
+   * the order of whichever of their vertices comes first on it, ties by the
+   * next vertex on it, and so on. Each cell's vertices are put in one even
+   * permutation: the smallest id first, then the smallest of the others.
    *
    * The cells come out of the build in no spatial order, so a pass over a
    * cell's neighbours misses the cache on millions of cells; in this order
    * neighbours are close in memory, which is what makes the later stages
-   * fast. Cell ids change; nothing else does. O(cells) time; while it runs
-   * it holds a second copy of the cells. \a threads: for its passes that
-   * split (0: one per hardware thread); the order does not depend on it.
+   * fast. The result depends only on the tetrahedrization, not on the order
+   * the build made its cells in (a parallel build gives the same). Cell ids
+   * and the vertices' places in a cell change; nothing else does. O(cells)
+   * time; while it runs it holds a second copy of the cells. \a threads: for
+   * its passes that split (0: one per hardware thread); the order does not
+   * depend on it.
    */
   void
   sortCells(unsigned threads = 1);
@@ -255,9 +265,10 @@ public:
   /** \brief Work counters of the last build (for benchmarks). */
   struct BuildStats
   {
-    std::uint64_t walk_steps = 0;     ///< cells visited by the point-location walks
-    std::uint64_t conflict_cells = 0; ///< cells removed by insertions (cavity sizes)
-    std::uint64_t new_cells = 0;      ///< cells created by insertions
+    std::uint64_t walk_steps = 0;      ///< cells visited by the point-location walks
+    std::uint64_t conflict_cells = 0;  ///< cells removed by insertions (cavity sizes)
+    std::uint64_t new_cells = 0;       ///< cells created by insertions
+    std::uint64_t parallel_points = 0; ///< points inserted by the threads' passes
   };
   const BuildStats&
   buildStats() const
