@@ -45,6 +45,7 @@ endif()
 
 add_library(pcl_gamma SHARED
   src/predicates.cpp
+  src/face_sphere.cpp
   src/lens_predicate.cpp
   src/spatial_sort.cpp
   src/delaunay3d.cpp

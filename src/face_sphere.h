@@ -122,6 +122,12 @@ faceSphere(const double* a, const double* b, const double* c, const double* d)
   return out;
 }
 
+/** The determinant of the cell abcd's edge vectors from a, scaled by 2^-k
+ * each, in double-word arithmetic on their exact differences: within about
+ * 2^-100 of its permanent, whatever the order of the vertices. */
+double
+cellDeterminantDW(const double* a, const double* b, const double* c, const double* d, int k);
+
 /** The circumsphere of the cell abcd: its centre (absolute coordinates) in
  * \a centre and its radius; +infinity (and the centre unset) for a flat cell
  * or one too far from unit size. Plain floating point at unit scale, for
@@ -136,9 +142,23 @@ cellCircumsphere(const double* a, const double* b, const double* c, const double
       e[i][j] = p[i][j] - a[j];
   const int k = unitScale({e[0], e[1], e[2]}); // degree 3 below: keep it in range
   // The circumcentre o (relative to a) solves 2 e_i . o = |e_i|^2.
-  const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
-                     e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
-                     e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+  double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+               e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+               e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+  // A nearly flat cell: the rounding of the edge vectors would decide the
+  // size of det, even its sign, and so put the centre on either side, by the
+  // order of the vertices. Recomputed from the exact differences, it is that
+  // of the cell itself (DESIGN §1.2b: the labels must not depend on how a
+  // cell's vertices are numbered).
+  const double permanent =
+      std::fabs(e[0][0]) * (std::fabs(e[1][1] * e[2][2]) + std::fabs(e[1][2] * e[2][1])) +
+      std::fabs(e[0][1]) * (std::fabs(e[1][0] * e[2][2]) + std::fabs(e[1][2] * e[2][0])) +
+      std::fabs(e[0][2]) * (std::fabs(e[1][0] * e[2][1]) + std::fabs(e[1][1] * e[2][0]));
+  if (std::fabs(det) < 0x1p-30 * permanent) {
+    det = cellDeterminantDW(a, b, c, d, k);
+    if (!(std::fabs(det) > 0x1p-96 * permanent))
+      return std::numeric_limits<double>::infinity(); // flat to double-word precision
+  }
   if (!(det != 0.0))
     return std::numeric_limits<double>::infinity();
   double r[3];

@@ -25,7 +25,6 @@
 #include <array>
 #include <cmath>
 #include <fstream>
-#include <iostream>
 #include <limits>
 #include <random>
 #include <set>
@@ -493,21 +492,7 @@ TEST(ConstraintsShared, TwentyFiveTrueFacesOnEachModel)
     ASSERT_EQ(free.status.code, Code::Complete);
     const Faces f = wrongFaces(truth, free.triangles, 25);
     ASSERT_EQ(f.size(), 25u);
-    // The flips cannot bring every face in (Constraints.ThePapersCarving...).
-    // Measured at 25 faces: all on bunny, spot and cheburashka, 24 on fandisk
-    // (with the cells in build order all 25 were, on another draw of faces).
-    const Reconstruction r = run(xyz, f);
-    ASSERT_LE(r.status.constraints_missing.size(), 1u) << r.status.message;
-    std::string why;
-    EXPECT_TRUE(pcl_gamma_test::isHamiltonPolyhedron(
-        xyz, pcl_gamma_test::distinctPoints(xyz), r.triangles, &why))
-        << why;
-    const std::set<Face> have = faceSet(r.triangles);
-    std::size_t held = 0;
-    for (const auto& g : f)
-      held += have.count(sorted({g[0], g[1], g[2]}));
-    EXPECT_EQ(held + r.status.constraints_missing.size(), f.size());
-    std::cout << m << ": " << held << " of " << f.size() << " constraint faces held\n";
+    expectHolds(xyz, run(xyz, f), f);
   }
 }
 
