@@ -12,6 +12,7 @@
 #include "reconstruction2d.h"
 #include "sight_lines.h"
 #include "signed_volume.h"
+#include "spatial_sort.h"
 #include "surface_flips.h"
 
 #include <pcl_gamma/reconstruction.h>
@@ -148,10 +149,9 @@ constrain(Reconstruction& out,
   detail::reportMissing(status, firsts, f.first_of, "constraint faces are not on the surface");
 }
 
-} // namespace
-
+/** The pipeline on the points in the order given. */
 Reconstruction
-reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& options)
+reconstructAsGiven(const double* xyz, std::size_t n, const ReconstructionOptions& options)
 {
   using Clock = std::chrono::steady_clock;
   Reconstruction out;
@@ -327,6 +327,55 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
   t0 = Clock::now();
   constrain(out, dt, constraints, lines);
   status.seconds_constriction += std::chrono::duration<double>(Clock::now() - t0).count();
+  return out;
+}
+
+} // namespace
+
+Reconstruction
+reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& options)
+{
+  // The stages keep arrays per point and read them, and the points, vertex
+  // by vertex of each cell: with the points in the input's order (a random
+  // one, say) every read misses the cache. So the work is done on the points
+  // along a Hilbert curve and the result mapped back. Equal points keep
+  // their order on it, so the first of each group still represents it. Not
+  // where a message could name a point by its index in the work's order
+  // (non-finite input, lines of sight: checked on the way), nor for the
+  // polygon of planar input.
+  if (n < 4 || n > Delaunay3D::kMaxPoints || options.dimension == Dimension::Two ||
+      !options.viewpoints.empty() ||
+      !std::all_of(xyz, xyz + 3 * n, [](double x) { return std::isfinite(x); }) ||
+      (options.dimension == Dimension::Automatic && detail::exactlyPlanar(xyz, n)))
+    return reconstructAsGiven(xyz, n, options);
+  if (!options.constraint_faces.empty()) {
+    // Checked here, so that a message names the caller's indices.
+    std::vector<std::size_t> first_of;
+    std::string message;
+    if (!detail::checkConstraintFaces(
+            xyz, n, options.constraint_faces, 3, nullptr, first_of, message))
+      return reconstructAsGiven(xyz, n, options);
+  }
+  const std::vector<std::uint32_t> order = detail::hilbertOrder(xyz, n, options.threads);
+  std::vector<std::uint32_t> rank(n);
+  std::vector<double> sorted(3 * n);
+  for (std::size_t r = 0; r < n; ++r) {
+    rank[order[r]] = static_cast<std::uint32_t>(r);
+    std::copy(xyz + 3 * std::size_t(order[r]), xyz + 3 * std::size_t(order[r]) + 3, &sorted[3 * r]);
+  }
+  ReconstructionOptions in_order = options;
+  for (std::vector<std::uint32_t>& face : in_order.constraint_faces)
+    for (std::uint32_t& v : face)
+      v = rank[v];
+  Reconstruction out = reconstructAsGiven(sorted.data(), n, in_order);
+  auto back = [&](std::uint32_t& v) { v = order[v]; };
+  for (auto& t : out.triangles)
+    std::for_each(t.begin(), t.end(), back);
+  for (auto& t : out.interior_tetrahedra)
+    std::for_each(t.begin(), t.end(), back);
+  std::for_each(out.polygon.begin(), out.polygon.end(), back);
+  std::for_each(out.status.inside.begin(), out.status.inside.end(), back);
+  std::sort(out.status.inside.begin(), out.status.inside.end());
   return out;
 }
 

@@ -378,13 +378,13 @@ TEST(Unfolding, CloserToTheTrueSurface)
   EXPECT_LT(total[0], 0.99 * total[1]) << "unfolded " << total[0] << ", as grown " << total[1];
 }
 
-// Where the inflation cannot reach every point (a rotated 8^3 lattice: 511 of
-// 512; test/data/README.md), the carving makes the mesh, exactly as with the
+// Where the inflation cannot reach every point (a rotated 10^3 lattice: 999 of
+// 1000; test/data/README.md), the carving makes the mesh, exactly as with the
 // inflation off. Should a better inflation reach every point here, this test
 // needs another such input: it is the only one that sees the fall-back.
 TEST(Inflation, FallsBackToTheCarving)
 {
-  const std::vector<double> xyz = bundled("inflation/grid8_rotated.xyz");
+  const std::vector<double> xyz = bundled("inflation/grid10_rotated.xyz");
   pcl_gamma::ReconstructionOptions on, off;
   off.inflate = false;
   const pcl_gamma::Reconstruction a = pcl_gamma::reconstruct(xyz.data(), xyz.size() / 3, on);

@@ -187,3 +187,49 @@ TEST(ParallelDelaunay, TheSameTetrahedrizationAsOneThread)
 }
 
 } // namespace
+
+namespace
+{
+
+TEST(InputOrder, TheSameSurfaceWhateverTheOrderOfThePoints)
+{
+  // reconstruct() works on the points along a Hilbert curve, so a shuffled
+  // copy gives the same surface, up to the renaming of the points. (Points
+  // that share a cell of the curve keep the input's order; where that
+  // changes the work's numbering, only ties could change the surface, and
+  // random points have none. The triangles' order in the list may differ.)
+  const std::vector<double> xyz = bumpySphere(6000, 9);
+  const std::size_t n = xyz.size() / 3;
+  std::vector<std::uint32_t> shuffle(n);
+  for (std::size_t i = 0; i < n; ++i)
+    shuffle[i] = std::uint32_t(i);
+  std::mt19937 rng(4);
+  std::shuffle(shuffle.begin(), shuffle.end(), rng);
+  std::vector<double> shuffled(3 * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int j = 0; j < 3; ++j)
+      shuffled[3 * i + j] = xyz[3 * shuffle[i] + j];
+  const pcl_gamma::Reconstruction a = pcl_gamma::reconstruct(xyz.data(), n);
+  const pcl_gamma::Reconstruction b = pcl_gamma::reconstruct(shuffled.data(), n);
+  ASSERT_TRUE(a.status.complete()) << a.status.message;
+  ASSERT_TRUE(b.status.complete()) << b.status.message;
+  std::vector<std::array<std::uint32_t, 3>> renamed = b.triangles;
+  for (auto& t : renamed)
+    for (std::uint32_t& v : t)
+      v = shuffle[v];
+  auto canonical = [](std::vector<std::array<std::uint32_t, 3>> t) {
+    for (auto& f : t)
+      std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+    std::sort(t.begin(), t.end());
+    return t;
+  };
+  EXPECT_EQ(canonical(renamed), canonical(a.triangles));
+  EXPECT_NEAR(b.volume, a.volume, 1e-12 * a.volume);
+  std::vector<std::uint32_t> all(n);
+  for (std::size_t i = 0; i < n; ++i)
+    all[i] = std::uint32_t(i);
+  std::string why;
+  EXPECT_TRUE(pcl_gamma_test::isHamiltonPolyhedron(shuffled, all, b.triangles, &why)) << why;
+}
+
+} // namespace
