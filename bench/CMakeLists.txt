@@ -13,6 +13,14 @@ if(CGAL_FOUND)
   message(STATUS "pcl_gamma_bench: CGAL ${CGAL_VERSION} found, --vs-cgal and compare's afsr enabled")
   target_link_libraries(pcl_gamma_bench_cgal_peer PRIVATE CGAL::CGAL)
   target_compile_definitions(pcl_gamma_bench_cgal_peer PRIVATE PCL_GAMMA_BENCH_HAVE_CGAL=1)
+  # CGAL's parallel Delaunay build needs TBB (Debian: libtbb-dev), also optional.
+  find_package(TBB QUIET)
+  if(TBB_FOUND)
+    message(STATUS "pcl_gamma_bench: TBB found, delaunay --threads also runs CGAL's parallel build")
+    target_link_libraries(pcl_gamma_bench_cgal_peer PRIVATE TBB::tbb TBB::tbbmalloc)
+    target_compile_definitions(pcl_gamma_bench_cgal_peer PRIVATE PCL_GAMMA_BENCH_HAVE_TBB=1
+      CGAL_LINKED_WITH_TBB=1)
+  endif()
   # CGAL's headers are found under system include directories, so their own
   # warnings are not reported; our warnings apply to cgal_peer.cpp itself.
 else()

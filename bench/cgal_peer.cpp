@@ -11,6 +11,14 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/version.h>
 
+#ifdef PCL_GAMMA_BENCH_HAVE_TBB
+#include <CGAL/Delaunay_triangulation_cell_base_3.h>
+#include <CGAL/Triangulation_data_structure_3.h>
+#include <CGAL/Triangulation_vertex_base_3.h>
+
+#include <tbb/global_control.h>
+#endif
+
 #include <chrono>
 #include <exception>
 #include <iterator>
@@ -23,13 +31,36 @@ namespace
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Triangulation = CGAL::Delaunay_triangulation_3<Kernel>;
 using Point = Kernel::Point_3;
+#ifdef PCL_GAMMA_BENCH_HAVE_TBB
+// CGAL's parallel build (TBB): the same triangulation, its cells and
+// vertices in concurrent containers, conflicts resolved by a grid of locks.
+using ParallelTds =
+    CGAL::Triangulation_data_structure_3<CGAL::Triangulation_vertex_base_3<Kernel>,
+                                         CGAL::Delaunay_triangulation_cell_base_3<Kernel>,
+                                         CGAL::Parallel_tag>;
+using ParallelTriangulation = CGAL::Delaunay_triangulation_3<Kernel, ParallelTds>;
+#endif
 } // namespace
 
 struct CgalPeer::Impl
 {
   std::vector<Point> points;
+  unsigned threads = 1;
   std::unique_ptr<Triangulation> triangulation;
+#ifdef PCL_GAMMA_BENCH_HAVE_TBB
+  std::unique_ptr<ParallelTriangulation> parallel;
+#endif
 };
+
+bool
+cgalParallelAvailable()
+{
+#ifdef PCL_GAMMA_BENCH_HAVE_TBB
+  return true;
+#else
+  return false;
+#endif
+}
 
 bool
 cgalAvailable()
@@ -43,8 +74,9 @@ cgalVersion()
   return CGAL_VERSION_STR;
 }
 
-CgalPeer::CgalPeer(const std::vector<double>& xyz) : impl_(new Impl)
+CgalPeer::CgalPeer(const std::vector<double>& xyz, unsigned threads) : impl_(new Impl)
 {
+  impl_->threads = threads;
   impl_->points.reserve(xyz.size() / 3);
   for (std::size_t i = 0; i + 2 < xyz.size(); i += 3)
     impl_->points.emplace_back(xyz[i], xyz[i + 1], xyz[i + 2]);
@@ -55,6 +87,20 @@ CgalPeer::~CgalPeer() = default;
 void
 CgalPeer::build()
 {
+#ifdef PCL_GAMMA_BENCH_HAVE_TBB
+  if (impl_->threads > 1) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, impl_->threads);
+    CGAL::Bbox_3 box;
+    for (const Point& p : impl_->points)
+      box += p.bbox();
+    // 50 locks a side: the setting of CGAL's own parallel examples.
+    ParallelTriangulation::Lock_data_structure locks(box, 50);
+    impl_->parallel.reset(
+        new ParallelTriangulation(impl_->points.begin(), impl_->points.end(), &locks));
+    impl_->parallel->set_lock_data_structure(nullptr); // the locks go out of scope
+    return;
+  }
+#endif
   impl_->triangulation.reset(new Triangulation);
   impl_->triangulation->insert(impl_->points.begin(), impl_->points.end());
 }
@@ -63,23 +109,40 @@ void
 CgalPeer::clear()
 {
   impl_->triangulation.reset();
+#ifdef PCL_GAMMA_BENCH_HAVE_TBB
+  impl_->parallel.reset();
+#endif
 }
 
 std::size_t
 CgalPeer::numFiniteCells() const
 {
+#ifdef PCL_GAMMA_BENCH_HAVE_TBB
+  if (impl_->parallel)
+    return impl_->parallel->number_of_finite_cells();
+#endif
   return impl_->triangulation ? impl_->triangulation->number_of_finite_cells() : 0;
 }
 
 std::size_t
 CgalPeer::numVertices() const
 {
+#ifdef PCL_GAMMA_BENCH_HAVE_TBB
+  if (impl_->parallel)
+    return impl_->parallel->number_of_vertices();
+#endif
   return impl_->triangulation ? impl_->triangulation->number_of_vertices() : 0;
 }
 
 std::size_t
 CgalPeer::memoryBytes() const
 {
+#ifdef PCL_GAMMA_BENCH_HAVE_TBB
+  if (const ParallelTriangulation* p = impl_->parallel.get())
+    return sizeof(ParallelTriangulation) +
+           p->tds().vertices().capacity() * sizeof(ParallelTriangulation::Vertex) +
+           p->tds().cells().capacity() * sizeof(ParallelTriangulation::Cell);
+#endif
   const Triangulation* t = impl_->triangulation.get();
   if (!t)
     return 0;
@@ -140,7 +203,13 @@ cgalVersion()
   return "none";
 }
 
-CgalPeer::CgalPeer(const std::vector<double>&) {}
+bool
+cgalParallelAvailable()
+{
+  return false;
+}
+
+CgalPeer::CgalPeer(const std::vector<double>&, unsigned) {}
 
 CgalPeer::~CgalPeer() = default;
 

@@ -24,6 +24,10 @@ namespace pcl_gamma_bench
 bool
 cgalAvailable();
 
+/** \brief True when CGAL's parallel Delaunay build (TBB) is in. */
+bool
+cgalParallelAvailable();
+
 /** \brief CGAL version string ("5.5.1"), or "none". */
 std::string
 cgalVersion();
@@ -42,8 +46,10 @@ cgalVersion();
 class CgalPeer
 {
 public:
-  /** \brief \a xyz: x,y,z triples; the points are copied. */
-  explicit CgalPeer(const std::vector<double>& xyz);
+  /** \brief \a xyz: x,y,z triples; the points are copied. \a threads > 1:
+   * build() is CGAL's parallel build (Parallel_tag, TBB) on that many
+   * threads; only when cgalParallelAvailable(). */
+  explicit CgalPeer(const std::vector<double>& xyz, unsigned threads = 1);
   ~CgalPeer();
   CgalPeer(const CgalPeer&) = delete;
   CgalPeer&

@@ -24,6 +24,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #if defined(__linux__)
@@ -64,8 +65,8 @@ const char* const kUsage =
     "      --warm-heap: keep freed memory in the heap (glibc: no mmap, no trim), so\n"
     "      that runs after the first reuse memory the process already touched and\n"
     "      do not pay first-touch page faults. Default: off (a cold build).\n"
-    "      --threads T: our build on T threads (0: all; default 1). CGAL's stays\n"
-    "      sequential.\n"
+    "      --threads T: our build on T threads (0: all; default 1), and with\n"
+    "      --vs-cgal CGAL's parallel build (Parallel_tag, TBB) on as many.\n"
     "  pcl_gamma_bench gen KIND N SEED FILE.xyz\n"
     "      Write N points drawn with std::mt19937_64(SEED). KIND is one of\n"
     "      cube      uniform in [0,1]^3\n"
@@ -454,6 +455,11 @@ runDelaunay(int argc, char** argv)
     return fail("delaunay: --vs-cgal: this pcl_gamma_bench was built without CGAL "
                 "(find_package(CGAL) failed when bench/ was configured); install CGAL "
                 "(Debian: libcgal-dev) and reconfigure");
+  if (threads == 0)
+    threads = long(std::max(1u, std::thread::hardware_concurrency()));
+  if (vs_cgal && threads > 1 && !pcl_gamma_bench::cgalParallelAvailable())
+    return fail("delaunay: --vs-cgal with --threads: this pcl_gamma_bench was built without "
+                "TBB, which CGAL's parallel build needs (Debian: libtbb-dev); reconfigure");
   if (warm_heap && !pcl_gamma_bench::keepHeapWarm())
     return fail("delaunay: --warm-heap: not supported with this C library (needs glibc)");
 #ifndef NDEBUG
@@ -474,7 +480,7 @@ runDelaunay(int argc, char** argv)
   // preparation, like reading the file is for ours.
   std::unique_ptr<pcl_gamma_bench::CgalPeer> peer;
   if (vs_cgal)
-    peer.reset(new pcl_gamma_bench::CgalPeer(xyz));
+    peer.reset(new pcl_gamma_bench::CgalPeer(xyz, unsigned(threads)));
 
   // Memory first, each tool in its own forked child (see forkedRssGrowth).
   Runs ours, cgal;
