@@ -15,7 +15,6 @@
 #include <CGAL/Delaunay_triangulation_cell_base_3.h>
 #include <CGAL/Triangulation_data_structure_3.h>
 #include <CGAL/Triangulation_vertex_base_3.h>
-
 #include <tbb/global_control.h>
 #endif
 
