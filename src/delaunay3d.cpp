@@ -148,8 +148,14 @@ private:
   template <bool kParallel>
   bool
   insert(Worker& w, std::uint32_t p, std::uint32_t located);
+  enum class Outcome
+  {
+    Done,  // inserted or merged
+    Lost,  // a parallel walk left the zone
+    Later, // in a parallel pass: not in the zone, no room, or a duplicate
+  };
   template <bool kParallel>
-  bool
+  Outcome
   insertPoint(Worker& w, std::uint32_t p);
   template <bool kParallel>
   bool
@@ -200,7 +206,10 @@ private:
     w.checked.clear();
   }
   void
-  insertParallel(std::vector<std::uint32_t>& points, std::size_t end);
+  insertParallel(std::vector<std::uint32_t>& points,
+                 std::size_t before,
+                 std::size_t begin,
+                 std::size_t end);
   void
   parallelPass(std::vector<std::uint32_t>& points, std::uint32_t shift, std::size_t end);
   void
@@ -226,6 +235,10 @@ private:
   std::vector<Worker> workers_;
   std::vector<std::uint32_t> curve_key_; // insertion rank -> Hilbert key (top 32 bits)
   std::vector<std::uint8_t> zone_;       // insertion rank -> zone of the current pass
+  // With threads: a live cell at each vertex (kept by every insertion), and
+  // for each point of a round the vertex of the round before nearest to it
+  // on the curve, where a lost walk starts again.
+  std::vector<std::uint32_t> vertex_cell_, guide_;
   std::unordered_map<std::uint32_t, std::uint32_t> relabeled_; // vertex -> earlier duplicate
   std::vector<std::uint32_t> order_;                           // insertion rank -> input index
   detail::FlatArray<double> sorted_;                           // the points in insertion order
@@ -297,6 +310,9 @@ DelaunayBuilder::startTetrahedron(std::vector<std::uint32_t>& order)
             link(c, i, d, j);
         }
   w0.hint = c0;
+  if (!vertex_cell_.empty())
+    for (const std::uint32_t u : v)
+      vertex_cell_[u] = c0;
   return true;
 }
 
@@ -482,6 +498,10 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
     const Worker::BoundaryFace& f = w.boundary[b];
     const std::uint32_t nc = b < w.conflicts.size() ? w.conflicts[b] : addCell(w);
     std::memcpy(cell(nc), f.v, sizeof f.v);
+    if (!vertex_cell_.empty())
+      for (const std::uint32_t v : f.v)
+        if (v != kInf)
+          vertex_cell_[v] = nc; // in a parallel pass v is in the zone: no other thread writes it
     link(nc, f.i, f.outer >> 2, int(f.outer & 3u));
     // Face k of nc (k != i) contains p and the two vertices other than k, i.
     for (int k = 0; k < 4; ++k) {
@@ -542,12 +562,12 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
 }
 
 template <bool kParallel>
-bool
+DelaunayBuilder::Outcome
 DelaunayBuilder::insertPoint(Worker& w, std::uint32_t p)
 {
   const std::uint32_t c = locate<kParallel>(w, p, w.hint);
   if (c == Delaunay3D::kNone)
-    return false;
+    return Outcome::Lost;
   const std::uint32_t* v = cell(c);
   int same = -1;
   if (v[0] != kInf && v[1] != kInf && v[2] != kInf && v[3] != kInf)
@@ -555,15 +575,18 @@ DelaunayBuilder::insertPoint(Worker& w, std::uint32_t p)
       if (samePoint(v[j], p))
         same = j;
   if (same < 0)
-    return insert<kParallel>(w, p, c);
+    return insert<kParallel>(w, p, c) ? Outcome::Done : Outcome::Later;
   if (kParallel)
-    return false; // duplicates are merged by the sequential part
+    return Outcome::Later; // duplicates are merged by the sequential part
   mergeDuplicate(p, c, same);
-  return true;
+  return Outcome::Done;
 }
 
 void
-DelaunayBuilder::insertParallel(std::vector<std::uint32_t>& points, std::size_t end)
+DelaunayBuilder::insertParallel(std::vector<std::uint32_t>& points,
+                                std::size_t before,
+                                std::size_t begin,
+                                std::size_t end)
 {
   // A pass splits the points in zones along the curve, one per thread; a
   // thread inserts a point only where every cell it changes is its own, and
@@ -572,6 +595,18 @@ DelaunayBuilder::insertParallel(std::vector<std::uint32_t>& points, std::size_t 
   // border, go in one by one. The tetrahedrization is the same whatever the
   // order of insertion: the perturbation makes it unique.
   zone_.resize(end);
+  // Guides: both lists are in key order (ranks [before, begin) and the
+  // points), so one merge finds them.
+  guide_.resize(end);
+  std::size_t j = before;
+  for (const std::uint32_t p : points) {
+    while (j < begin && curve_key_[j] <= curve_key_[p])
+      ++j;
+    std::uint32_t g = j < begin ? std::uint32_t(j) : std::uint32_t(begin - 1);
+    if (j > before && (j == begin || curve_key_[p] - curve_key_[j - 1] < curve_key_[j] - curve_key_[p]))
+      g = std::uint32_t(j - 1);
+    guide_[p] = g;
+  }
   for (unsigned t = 1; t < threads_; ++t)
     if (workers_[t].local.empty())
       workers_[t].local.assign(t_.numPoints() + 1, 0);
@@ -646,6 +681,21 @@ DelaunayBuilder::parallelPass(std::vector<std::uint32_t>& points,
       }
     }
   }
+  // Which guides' cells each thread may start from: those it owns now (read
+  // before any thread changes a cell; later only the owner changes them, and
+  // vertex_cell_ of a vertex in its zone stays a cell of its own).
+  std::vector<char> guided(m, 0);
+  detail::parallelFor(
+      threads_,
+      threads_,
+      [&](std::size_t t, std::size_t, unsigned) {
+        for (std::size_t i = cut[t]; i < cut[t + 1]; ++i) {
+          const std::uint32_t g = guide_[seq[i]];
+          const std::uint32_t c = vertex_cell_[g];
+          guided[i] = zone_[g] == t && c != Delaunay3D::kNone && owns(workers_[t], cell(c));
+        }
+      },
+      1);
   const std::size_t before = num_cells_;
   detail::parallelFor(
       threads_,
@@ -654,10 +704,20 @@ DelaunayBuilder::parallelPass(std::vector<std::uint32_t>& points,
         Worker& w = workers_[t];
         w.failed.clear();
         for (std::size_t i = cut[t]; i < cut[t + 1]; ++i) {
-          if (started[t] && insertPoint<true>(w, seq[i]))
+          const std::uint32_t p = seq[i];
+          if (!started[t] && guided[i]) {
+            w.hint = vertex_cell_[guide_[p]];
+            started[t] = 1;
+          }
+          Outcome o = started[t] ? insertPoint<true>(w, p) : Outcome::Later;
+          if (o == Outcome::Lost && guided[i]) {
+            w.hint = vertex_cell_[guide_[p]]; // the walk from the last point left the zone
+            o = insertPoint<true>(w, p);
+          }
+          if (o == Outcome::Done)
             ++w.stats.parallel_points;
           else
-            w.failed.push_back(seq[i]);
+            w.failed.push_back(p);
         }
       },
       1);
@@ -724,6 +784,8 @@ DelaunayBuilder::mergeDuplicate(std::uint32_t p, std::uint32_t located, int j)
   // perturbation depends on coordinates only, so relabelling keeps the
   // tetrahedrization Delaunay. Walk the star of v through faces containing v.
   t_.duplicates_.emplace_back(order_[v], order_[p]);
+  if (!vertex_cell_.empty())
+    vertex_cell_[p] = located;
   Worker& w = workers_[0];
   relabeled_[order_[v]] = order_[p];
   w.stack.assign(1, located);
@@ -786,6 +848,8 @@ DelaunayBuilder::run()
   for (unsigned t = 0; t < threads_; ++t)
     workers_[t].zone = t;
   workers_[0].local.assign(n + 1, 0);
+  if (threads_ > 1)
+    vertex_cell_.assign(n, Delaunay3D::kNone);
   // Surface samples give about 6 cells per point, uniform volumes 6.8
   // (24 pi^2 / 35 finite ones, plus the hull). Start with the smaller; growth
   // and the final trim are cheap (see FlatArray).
@@ -801,8 +865,8 @@ DelaunayBuilder::run()
     points.clear();
     while (next < order.size() && order[next] < rounds[k + 1])
       points.push_back(order[next++]);
-    if (threads_ > 1 && points.size() >= kMinParallel * threads_)
-      insertParallel(points, rounds[k + 1]);
+    if (threads_ > 1 && points.size() >= kMinParallel * threads_ && k > 0)
+      insertParallel(points, rounds[k - 1], rounds[k], rounds[k + 1]);
     for (const std::uint32_t p : points)
       insertPoint<false>(workers_[0], p);
   }

@@ -30,15 +30,20 @@ Delaunay3D::sortCells(unsigned threads)
     for (std::size_t r = 0; r < np; ++r)
       rank[order[r]] = static_cast<std::uint32_t>(r);
   }
+  // The sorted copy is allocated first and holds the scratch below until the
+  // rows are written: on millions of cells, touching fresh pages costs more
+  // than the work (8 numbers a cell: ranked 4, first 1, rest 3).
+  BigArray<std::uint32_t> sorted;
+  sorted.resize(cells_.size());
+  std::uint32_t* ranked = sorted.data();  // per new place: rest (3), then the old id
+  std::uint32_t* first = ranked + 4 * nc; // per cell: its smallest rank
+  std::uint32_t* rest = first + nc;       // per cell: the other three, ascending
   // Each cell's ranks, sorted: the first is its bucket, the rest order the
   // bucket, so that the order depends on the cells only, not on the order
   // the build made them in (a parallel build then gives the same result).
-  // One pass in cell order: the buckets' sorts then read 12 bytes a cell,
-  // not a cell and four ranks. place[c] packs the new position of each old
+  // One pass in cell order. place[c] packs the new position of each old
   // index, 2 bits each: the vertices in one even permutation (orientation
   // kept), the smallest id first, then the smallest of the other three.
-  std::vector<std::uint32_t> first(nc);
-  std::vector<std::array<std::uint32_t, 3>> rest(nc);
   std::vector<std::uint8_t> place(nc);
   detail::parallelFor(nc, threads, [&](std::size_t begin, std::size_t end, unsigned) {
     for (std::size_t c = begin; c < end; ++c) {
@@ -48,7 +53,7 @@ Delaunay3D::sortCells(unsigned threads)
         r[i] = w[i] == kInfinite ? std::uint32_t(np) : rank[w[i]];
       std::sort(r.begin(), r.end());
       first[c] = r[0];
-      rest[c] = {r[1], r[2], r[3]};
+      std::copy(r.begin() + 1, r.end(), rest + 3 * c);
       int a = 0;
       for (int i = 1; i < 4; ++i)
         if (w[i] < w[a])
@@ -71,15 +76,9 @@ Delaunay3D::sortCells(unsigned threads)
     }
   });
   // Counting sort by the first rank (np + 1 buckets, the vertex at infinity
-  // last), then each bucket by the rest. The cells are scattered to their
-  // buckets with their ranks, so the buckets' sorts read memory in order
-  // (the scattered writes overlap; scattered reads would wait one by one).
-  struct Ranked
-  {
-    std::array<std::uint32_t, 3> rest;
-    std::uint32_t cell;
-  };
-  std::vector<Ranked> ranked(nc);
+  // last), then each bucket by the rest. The cells go to their buckets with
+  // their ranks, so the buckets' sorts read memory in order (the scattered
+  // writes overlap; scattered reads would wait one by one).
   std::vector<std::uint32_t> start(np + 2, 0);
   for (std::size_t c = 0; c < nc; ++c)
     ++start[first[c] + 1];
@@ -87,36 +86,39 @@ Delaunay3D::sortCells(unsigned threads)
     start[r + 1] += start[r];
   {
     std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
-    for (std::size_t c = 0; c < nc; ++c)
-      ranked[next[first[c]]++] = Ranked{rest[c], static_cast<std::uint32_t>(c)};
+    for (std::size_t c = 0; c < nc; ++c) {
+      std::uint32_t* to_place = ranked + 4 * std::size_t(next[first[c]]++);
+      std::copy(rest + 3 * c, rest + 3 * c + 3, to_place);
+      to_place[3] = static_cast<std::uint32_t>(c);
+    }
   }
-  std::vector<std::uint32_t>().swap(first);
-  std::vector<std::array<std::uint32_t, 3>>().swap(rest);
   std::vector<std::uint32_t> to(nc);
   detail::parallelFor(np + 1, threads, [&](std::size_t begin, std::size_t end, unsigned) {
+    using Entry = std::array<std::uint32_t, 4>; // rest, then the old id
     for (std::size_t r = begin; r < end; ++r) {
       // Insertion sort: a bucket holds a few cells.
-      Ranked* b = &ranked[start[r]];
+      std::uint32_t* b = ranked + 4 * std::size_t(start[r]);
       const std::size_t size = start[r + 1] - start[r];
       for (std::size_t i = 1; i < size; ++i) {
-        const Ranked x = b[i];
+        Entry x;
+        std::copy(b + 4 * i, b + 4 * i + 4, x.begin());
         std::size_t j = i;
-        for (; j > 0 && x.rest < b[j - 1].rest; --j)
-          b[j] = b[j - 1];
-        b[j] = x;
+        for (; j > 0 && std::lexicographical_compare(
+                            x.begin(), x.begin() + 3, b + 4 * (j - 1), b + 4 * (j - 1) + 3);
+             --j)
+          std::copy(b + 4 * (j - 1), b + 4 * j, b + 4 * j);
+        std::copy(x.begin(), x.end(), b + 4 * j);
       }
       for (std::size_t i = 0; i < size; ++i)
-        to[b[i].cell] = static_cast<std::uint32_t>(start[r] + i);
+        to[b[4 * i + 3]] = static_cast<std::uint32_t>(start[r] + i);
     }
   });
-  std::vector<Ranked>().swap(ranked);
   std::vector<std::uint32_t>().swap(start);
   auto newIndex = [&](std::uint32_t c, std::uint32_t i) { return (place[c] >> (2 * i)) & 3u; };
   // Out of place: every row moves independently, so the cache misses of the
   // scattered writes overlap (following the permutation's cycles in place
-  // makes each miss wait for the last, and takes three times as long).
-  BigArray<std::uint32_t> sorted;
-  sorted.resize(cells_.size());
+  // makes each miss wait for the last, and takes three times as long). The
+  // scratch in `sorted` is not needed any more.
   detail::parallelFor(nc, threads, [&](std::size_t begin, std::size_t end, unsigned) {
     for (std::size_t c = begin; c < end; ++c) {
       const std::uint32_t* row = &cells_[8 * c];
