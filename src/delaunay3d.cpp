@@ -603,7 +603,8 @@ DelaunayBuilder::insertParallel(std::vector<std::uint32_t>& points,
     while (j < begin && curve_key_[j] <= curve_key_[p])
       ++j;
     std::uint32_t g = j < begin ? std::uint32_t(j) : std::uint32_t(begin - 1);
-    if (j > before && (j == begin || curve_key_[p] - curve_key_[j - 1] < curve_key_[j] - curve_key_[p]))
+    if (j > before &&
+        (j == begin || curve_key_[p] - curve_key_[j - 1] < curve_key_[j] - curve_key_[p]))
       g = std::uint32_t(j - 1);
     guide_[p] = g;
   }
