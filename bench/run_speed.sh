@@ -9,7 +9,8 @@
 # 1. generates the clouds with `pcl_gamma_bench gen` (seed 1) into OUTDIR;
 # 2. times the Delaunay build against CGAL's Delaunay_triangulation_3
 #    (`pcl_gamma_bench delaunay FILE --repeat 3 --vs-cgal`) on cube, sphere
-#    and bumpy clouds of 10^6 points (KINDS, DELAUNAY_N);
+#    and bumpy clouds of 10^6 points (KINDS, DELAUNAY_N), then both on every
+#    hardware thread (`--threads`, CGAL's parallel build; needs TBB);
 # 3. runs the whole pipeline, `pcl_gamma_reconstruct FILE OUT.ply --stats`
 #    with --threads 1 and with every hardware thread, against CGAL's
 #    advancing front as a program (`pcl_gamma_bench afsr FILE OUT.ply`),
@@ -86,6 +87,16 @@ for kind in $kinds; do
 done
 
 threads_all=$(nproc)
+if [ "$threads_all" -gt 1 ]; then
+  echo "== Delaunay on $threads_all threads against CGAL's parallel build, $delaunay_n points"
+  for kind in $kinds; do
+    f=$(cloud "$kind" "$delaunay_n") || { status=1; continue; }
+    "$bench" delaunay "$f" --repeat 3 --vs-cgal --threads "$threads_all" 2>/dev/null |
+      sed "s/^{/{\"case\":\"$kind, $threads_all threads\",\"n\":$delaunay_n,\"delaunay\":true,/" \
+        >>"$log" || status=1
+  done
+fi
+
 for n in $sizes; do
   echo "== pipeline, bumpy sphere, $n points"
   f=$(cloud bumpy "$n") || { status=1; continue; }
