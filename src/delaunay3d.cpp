@@ -104,7 +104,7 @@ private:
   // A pass runs on at least kMinParallel points a thread; at most kMaxPasses
   // a round; a thread looks for a start cell of its own among kStartSearch.
   static constexpr std::size_t kMinParallel = 4096;
-  static constexpr int kMaxPasses = 4;
+  static constexpr int kMaxPasses = 8;
   static constexpr std::size_t kStartSearch = 4096;
 
   /** What one thread of the build keeps: its scratch, its spare cells and
