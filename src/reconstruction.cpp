@@ -357,16 +357,18 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
       return reconstructAsGiven(xyz, n, options);
   }
   const std::vector<std::uint32_t> order = detail::hilbertOrder(xyz, n, options.threads);
-  std::vector<std::uint32_t> rank(n);
   std::vector<double> sorted(3 * n);
-  for (std::size_t r = 0; r < n; ++r) {
-    rank[order[r]] = static_cast<std::uint32_t>(r);
+  for (std::size_t r = 0; r < n; ++r)
     std::copy(xyz + 3 * std::size_t(order[r]), xyz + 3 * std::size_t(order[r]) + 3, &sorted[3 * r]);
-  }
   ReconstructionOptions in_order = options;
-  for (std::vector<std::uint32_t>& face : in_order.constraint_faces)
-    for (std::uint32_t& v : face)
-      v = rank[v];
+  if (!in_order.constraint_faces.empty()) {
+    std::vector<std::uint32_t> rank(n);
+    for (std::size_t r = 0; r < n; ++r)
+      rank[order[r]] = static_cast<std::uint32_t>(r);
+    for (std::vector<std::uint32_t>& face : in_order.constraint_faces)
+      for (std::uint32_t& v : face)
+        v = rank[v];
+  }
   Reconstruction out = reconstructAsGiven(sorted.data(), n, in_order);
   auto back = [&](std::uint32_t& v) { v = order[v]; };
   for (auto& t : out.triangles)
