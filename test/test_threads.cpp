@@ -130,8 +130,8 @@ TEST(Threads, TheResultDoesNotDependOnThem)
 namespace
 {
 
-/** A uniform random cube, a lattice (co-spherical everywhere) and a bumpy
- * sphere with every tenth point repeated. */
+/** A uniform random cube, a lattice (co-spherical everywhere), a bumpy
+ * sphere with every tenth point repeated and points on the unit sphere. */
 std::vector<std::vector<double>>
 parallelInputs()
 {
@@ -152,6 +152,16 @@ parallelInputs()
   for (std::size_t i = 0; i < 36000; i += 10)
     bumpy.insert(bumpy.end(), {bumpy[3 * i], bumpy[3 * i + 1], bumpy[3 * i + 2]});
   out.push_back(bumpy);
+  // Nearly co-spherical: every point on the hull, every cell's sphere the
+  // unit one to rounding.
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<double> sphere;
+  while (sphere.size() < 3 * 30000) {
+    const double x = g(rng), y = g(rng), z = g(rng), len = std::sqrt(x * x + y * y + z * z);
+    if (len > 1e-9)
+      sphere.insert(sphere.end(), {x / len, y / len, z / len});
+  }
+  out.push_back(sphere);
   return out;
 }
 
