@@ -40,6 +40,7 @@ add_executable(pcl_gamma_bench main.cpp reconstruct.cpp distance.cpp mesh_distan
   compare.cpp sight_lines.cpp planar.cpp afsr.cpp ${PROJECT_SOURCE_DIR}/test/hamilton_validator.cpp
   ${PROJECT_SOURCE_DIR}/test/polygon_validator.cpp)
 target_include_directories(pcl_gamma_bench PRIVATE ${PROJECT_SOURCE_DIR}/test
+  ${PROJECT_SOURCE_DIR}/samples
   ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(pcl_gamma_bench PRIVATE pcl_gamma pcl_gamma_bench_cgal_peer Boost::headers)
 target_compile_options(pcl_gamma_bench PRIVATE ${PCL_GAMMA_WARNINGS})

@@ -8,6 +8,7 @@
 
 #include "cgal_peer.h"
 #include "commands.h"
+#include "huge_pages.h"
 #include "measure.h"
 
 #include <pcl_gamma/delaunay3d.h>
@@ -555,6 +556,8 @@ runDelaunay(int argc, char** argv)
 int
 main(int argc, char** argv)
 {
+  // The same heap as the program's (huge pages), for ours and the peers.
+  pcl_gamma_samples::startWithHugePages(argv);
   if (argc < 2)
     return fail(std::string("no command\n") + kUsage);
   const std::string command = argv[1];

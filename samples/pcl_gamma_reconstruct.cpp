@@ -12,6 +12,7 @@
 // Exit status: 0 complete; 2 written but incomplete; 1 error (nothing written).
 
 #include "file_reconstruction.h"
+#include "huge_pages.h"
 
 #include <pcl_gamma/xyz_io.h>
 
@@ -352,6 +353,7 @@ jsonStats(const Run& run, const pcl_gamma_samples::FileReconstruction& f, double
   field("precision", text(pcl_gamma_samples::precisionName(run.precision)));
   field("written_precision", text(pcl_gamma_samples::precisionName(run.written)));
   field("coordinates_rounded", std::to_string(run.float_rounded));
+  field("heap_huge_pages", pcl_gamma_samples::heapOnHugePages() ? "true" : "false");
   field("seconds",
         "{\"load\":" + num(load) + ",\"delaunay\":" + num(s.seconds_delaunay) +
             ",\"constriction\":" + num(s.seconds_constriction) +
@@ -382,6 +384,7 @@ int
 main(int argc, char** argv)
 {
   using pcl_gamma_samples::Precision;
+  pcl_gamma_samples::startWithHugePages(argv);
   keepFreedMemory();
   Options o;
   const int parsed = parse(argc, argv, o);

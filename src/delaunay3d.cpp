@@ -835,7 +835,7 @@ DelaunayBuilder::run()
   // which is where most of the time goes (cache misses). Ids are mapped back
   // to input indices at the end.
   std::vector<std::size_t> rounds;
-  order_ = detail::brioHilbertOrder(xyz, n, curve_key_, rounds);
+  order_ = detail::brioHilbertOrder(xyz, n, curve_key_, rounds, threads_);
   if (threads_ < 2)
     curve_key_ = {};
   sorted_.resize(3 * n);
@@ -881,16 +881,20 @@ DelaunayBuilder::run()
   compact();
   // Back to input indices. The look-ups into order_ are scattered: fetch
   // those of a cell a few cells ahead.
-  constexpr std::size_t kAhead = 8 * 16;
-  for (std::size_t i = 0; i < cells_.size(); i += 8) {
-    if (i + kAhead < cells_.size())
+  constexpr std::size_t kAhead = 16;
+  const std::size_t nc = cells_.size() / 8;
+  detail::parallelFor(nc, threads_, [&](std::size_t begin, std::size_t end, unsigned) {
+    for (std::size_t c = begin; c < end; ++c) {
+      std::uint32_t* v = cell(std::uint32_t(c));
+      if (c + kAhead < end)
+        for (int j = 0; j < 4; ++j)
+          if (v[8 * kAhead + j] != kInf)
+            __builtin_prefetch(&order_[v[8 * kAhead + j]]);
       for (int j = 0; j < 4; ++j)
-        if (cells_[i + kAhead + j] != kInf)
-          __builtin_prefetch(&order_[cells_[i + kAhead + j]]);
-    for (int j = 0; j < 4; ++j)
-      if (cells_[i + j] != kInf)
-        cells_[i + j] = order_[cells_[i + j]];
-  }
+        if (v[j] != kInf)
+          v[j] = order_[v[j]];
+    }
+  });
   // Point every duplicate at the final representative of its group.
   for (auto& d : t_.duplicates_)
     while (relabeled_.count(d.second))

@@ -79,19 +79,37 @@ Delaunay3D::sortCells(unsigned threads)
   // last), then each bucket by the rest. The cells go to their buckets with
   // their ranks, so the buckets' sorts read memory in order (the scattered
   // writes overlap; scattered reads would wait one by one).
+  // On threads: each range of cells counts its own, and its cells go after
+  // those of the ranges before it in each bucket, as in one pass in order.
+  const unsigned parts = std::min(threads, 8u);
+  std::vector<std::vector<std::uint32_t>> next(parts);
+  detail::parallelFor(nc, parts, [&](std::size_t begin, std::size_t end, unsigned t) {
+    next[t].assign(np + 1, 0);
+    for (std::size_t c = begin; c < end; ++c)
+      ++next[t][first[c]];
+  });
   std::vector<std::uint32_t> start(np + 2, 0);
-  for (std::size_t c = 0; c < nc; ++c)
-    ++start[first[c] + 1];
-  for (std::size_t r = 0; r <= np; ++r)
-    start[r + 1] += start[r];
   {
-    std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
-    for (std::size_t c = 0; c < nc; ++c) {
-      std::uint32_t* to_place = ranked + 4 * std::size_t(next[first[c]]++);
+    std::uint32_t sum = 0;
+    for (std::size_t r = 0; r <= np; ++r) {
+      start[r] = sum;
+      for (std::vector<std::uint32_t>& counts : next)
+        if (!counts.empty()) {
+          const std::uint32_t count = counts[r];
+          counts[r] = sum;
+          sum += count;
+        }
+    }
+    start[np + 1] = sum;
+  }
+  detail::parallelFor(nc, parts, [&](std::size_t begin, std::size_t end, unsigned t) {
+    for (std::size_t c = begin; c < end; ++c) {
+      std::uint32_t* to_place = ranked + 4 * std::size_t(next[t][first[c]]++);
       std::copy(rest + 3 * c, rest + 3 * c + 3, to_place);
       to_place[3] = static_cast<std::uint32_t>(c);
     }
-  }
+  });
+  next = {};
   std::vector<std::uint32_t> to(nc);
   detail::parallelFor(np + 1, threads, [&](std::size_t begin, std::size_t end, unsigned) {
     using Entry = std::array<std::uint32_t, 4>; // rest, then the old id

@@ -208,13 +208,15 @@ std::vector<std::uint32_t>
 brioHilbertOrder(const double* xyz,
                  std::size_t n,
                  std::vector<std::uint32_t>& curve_keys,
-                 std::vector<std::size_t>& round_starts)
+                 std::vector<std::size_t>& round_starts,
+                 unsigned threads)
 {
   curve_keys.clear();
   round_starts.clear();
   if (n == 0)
     return {};
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed = hilbertKeyed(xyz, n);
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed =
+      hilbertKeyed(xyz, n, threadCount(threads));
   return brioOrder(keyed, 0x9e3779b97f4a7c15ull, &curve_keys, &round_starts);
 }
 

@@ -33,12 +33,14 @@ brioHilbertOrder(const double* xyz, std::size_t n, std::uint64_t seed = 0x9e3779
 
 /** The same order (default seed), with each point's key on the curve in
  * \a curve_keys (its top 32 bits, by insertion rank: ascending within a
- * round) and the first rank of each round in \a round_starts. */
+ * round) and the first rank of each round in \a round_starts; \a threads
+ * (0: all) compute the keys. */
 std::vector<std::uint32_t>
 brioHilbertOrder(const double* xyz,
                  std::size_t n,
                  std::vector<std::uint32_t>& curve_keys,
-                 std::vector<std::size_t>& round_starts);
+                 std::vector<std::size_t>& round_starts,
+                 unsigned threads = 1);
 
 /** The points along the 3D Hilbert curve over their bounding box (cells of
  * 2^-10 of it; points in one cell keep their order, so equal points do).

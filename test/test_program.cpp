@@ -166,6 +166,26 @@ TEST(Program, ThreadsDoNotChangeTheFile)
   EXPECT_EQ(readAll(tmp("t0.ply")), one);
 }
 
+// The program starts itself again with glibc's malloc on huge pages
+// (samples/huge_pages.h), unless the caller set GLIBC_TUNABLES: the stats
+// say which, and the file is the same.
+TEST(Program, HeapOnHugePagesUnlessTheCallerSetTunables)
+{
+#ifdef __GLIBC__
+  const std::string input = kData + "/bunny.pcd.xyz";
+  const std::string args = " --quiet --stats " + tmp("hp.json") + " " + input + " ";
+  ASSERT_EQ(std::system(("env -u GLIBC_TUNABLES " + kProgram + args + tmp("hp1.ply")).c_str()), 0);
+  EXPECT_NE(readAll(tmp("hp.json")).find("\"heap_huge_pages\":true"), std::string::npos);
+  ASSERT_EQ(std::system(("env GLIBC_TUNABLES= " + kProgram + args + tmp("hp2.ply")).c_str()), 0);
+  EXPECT_NE(readAll(tmp("hp.json")).find("\"heap_huge_pages\":false"), std::string::npos);
+  const std::string one = readAll(tmp("hp1.ply"));
+  EXPECT_GT(one.size(), 1000u);
+  EXPECT_EQ(readAll(tmp("hp2.ply")), one);
+#else
+  GTEST_SKIP() << "glibc only";
+#endif
+}
+
 // A point file that cannot be seeked (a named pipe) is read through the
 // stream: the same mesh as from the file itself.
 TEST(Program, ReadsAPipe)
