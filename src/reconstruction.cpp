@@ -149,9 +149,13 @@ constrain(Reconstruction& out,
   detail::reportMissing(status, firsts, f.first_of, "constraint faces are not on the surface");
 }
 
-/** The pipeline on the points in the order given. */
+/** The pipeline on the points in the order given. \a planar: whether they
+ * lie exactly in one plane, when the caller knows (null: found here). */
 Reconstruction
-reconstructAsGiven(const double* xyz, std::size_t n, const ReconstructionOptions& options)
+reconstructAsGiven(const double* xyz,
+                   std::size_t n,
+                   const ReconstructionOptions& options,
+                   const bool* planar_known = nullptr)
 {
   using Clock = std::chrono::steady_clock;
   Reconstruction out;
@@ -173,9 +177,11 @@ reconstructAsGiven(const double* xyz, std::size_t n, const ReconstructionOptions
   // Automatic: exactly planar input (and three points, or co-linear ones,
   // which the 2D method reports) gets the 2D method. Planarity is decided
   // once, here, for both (non-finite input: the 2D method reports it).
-  const bool planar = options.dimension != Dimension::Three &&
-                      std::all_of(xyz, xyz + 3 * n, [](double x) { return std::isfinite(x); }) &&
-                      detail::exactlyPlanar(xyz, n);
+  const bool planar =
+      planar_known ? *planar_known
+                   : options.dimension != Dimension::Three &&
+                         std::all_of(xyz, xyz + 3 * n, [](double x) { return std::isfinite(x); }) &&
+                         detail::exactlyPlanar(xyz, n);
   if (options.dimension == Dimension::Two || (options.dimension == Dimension::Automatic && planar))
     return detail::reconstructPlanar(xyz, n, options, planar);
   ConstraintFaces constraints;
@@ -345,9 +351,12 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
   // polygon of planar input.
   if (n < 4 || n > Delaunay3D::kMaxPoints || options.dimension == Dimension::Two ||
       !options.viewpoints.empty() ||
-      !std::all_of(xyz, xyz + 3 * n, [](double x) { return std::isfinite(x); }) ||
-      (options.dimension == Dimension::Automatic && detail::exactlyPlanar(xyz, n)))
+      !std::all_of(xyz, xyz + 3 * n, [](double x) { return std::isfinite(x); }))
     return reconstructAsGiven(xyz, n, options);
+  // Decided once for both paths: the order of the points does not change it.
+  const bool planar = options.dimension == Dimension::Automatic && detail::exactlyPlanar(xyz, n);
+  if (planar)
+    return reconstructAsGiven(xyz, n, options, &planar);
   if (!options.constraint_faces.empty()) {
     // Checked here, so that a message names the caller's indices.
     std::vector<std::size_t> first_of;
@@ -369,7 +378,7 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
       for (std::uint32_t& v : face)
         v = rank[v];
   }
-  Reconstruction out = reconstructAsGiven(sorted.data(), n, in_order);
+  Reconstruction out = reconstructAsGiven(sorted.data(), n, in_order, &planar);
   auto back = [&](std::uint32_t& v) { v = order[v]; };
   for (auto& t : out.triangles)
     std::for_each(t.begin(), t.end(), back);
