@@ -261,6 +261,7 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
       return;
     best[c][inside] = float(confidence);
     queue.push(Pending{float(confidence), c, std::uint8_t(inside)});
+    dt.prefetch(c); // last in, first out: it is often the next to settle
   };
   auto settle = [&](std::uint32_t c, bool inside, float confidence) {
     finish(c);

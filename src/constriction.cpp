@@ -166,7 +166,8 @@ private:
   bool
   edgeOnHull(std::uint32_t c, int i, int j) const
   {
-    return dt_.anyCellAroundEdge(c, i, j, [&](std::uint32_t n) { return state_[n].removed != 0; });
+    return dt_.anyCellAroundEdgeBothWays(
+        c, i, j, [&](std::uint32_t n) { return state_[n].removed != 0; });
   }
 
   /** The key of face i of c under the selection rule (w.r.t. the opposite

@@ -62,7 +62,7 @@ GammaGraph::isDelaunayTriangle(std::uint32_t u, std::uint32_t v, std::uint32_t w
     const std::uint32_t c = star_[next];
     const int iu = dt_.indexOf(c, u), iv = dt_.indexOf(c, v);
     if (iv >= 0)
-      return dt_.anyCellAroundEdge(
+      return dt_.anyCellAroundEdgeBothWays(
           c, iu, iv, [&](std::uint32_t n) { return dt_.indexOf(n, w) >= 0; });
     for (int i = 0; i < 4; ++i) {
       if (i == iu)

@@ -6,10 +6,12 @@
 
 #include "cell_faces.h"
 #include "hull_check.h"
+#include "quaternary_heap.h"
 #include "vertex_link.h"
 
 #include <algorithm>
 #include <array>
+#include <cstring>
 #include <queue>
 #include <utility>
 
@@ -31,21 +33,36 @@ enum Tier : std::uint8_t
   kSeenTier = 2
 };
 
-/** Smallest first: by tier, and within each, the key. 16 bytes: the heap
- * holds millions. */
+/** Smallest first: by tier, then the key, then the cell, packed into two
+ * words that compare as integers (no branch to mispredict in the heap's
+ * millions of comparisons): the tier in the top 2 bits, then the key's 64
+ * bits mapped to an unsigned order, then the cell. 16 bytes. */
 struct Candidate
 {
-  double key;
-  std::uint32_t cell;
-  std::uint8_t tier;
-  bool
-  operator<(const Candidate& o) const // the heap pops the largest
+  std::uint64_t hi, lo;
+  static Candidate
+  make(Tier tier, double key, std::uint32_t cell)
   {
-    if (tier != o.tier)
-      return tier > o.tier;
-    if (key != o.key)
-      return key > o.key;
-    return cell > o.cell;
+    std::uint64_t bits;
+    key += 0.0; // -0 and +0 are one key
+    std::memcpy(&bits, &key, sizeof bits);
+    bits = bits >> 63 ? ~bits : bits | (std::uint64_t(1) << 63); // negative ones descend
+    return Candidate{std::uint64_t(tier) << 62 | bits >> 2, (bits & 3u) << 32 | cell};
+  }
+  std::uint32_t
+  cell() const
+  {
+    return std::uint32_t(lo);
+  }
+  Tier
+  tier() const
+  {
+    return Tier(hi >> 62);
+  }
+  bool
+  operator<(const Candidate& o) const // the heap pops the largest: the smallest key
+  {
+    return (hi > o.hi) | ((hi == o.hi) & (lo > o.lo));
   }
 };
 
@@ -148,7 +165,7 @@ private:
     double key = tier != kInsideTier ? labels_.radius[c] : -labels_.radius[c];
     if (tier == kSeenTier && options_.lines_per_cell)
       key = double((*options_.lines_per_cell)[c]);
-    heap_.push(Candidate{key, c, std::uint8_t(tier)});
+    heap_.push(Candidate::make(tier, key, c));
   }
 
   bool
@@ -161,20 +178,22 @@ private:
   drain()
   {
     while (!heap_.empty() && !out_.cancelled) {
-      const Candidate e = heap_.top();
-      if (e.tier > tier_allowed_)
+      const Candidate top = heap_.top();
+      const std::uint32_t cell = top.cell();
+      const Tier tier = top.tier();
+      if (tier > tier_allowed_)
         return; // the heap pops by tier: none of the allowed ones is left
       heap_.pop();
-      flags_[e.cell] &= std::uint8_t(~kQueued);
-      if (out_.solid[e.cell])
+      flags_[cell] &= std::uint8_t(~kQueued);
+      if (out_.solid[cell])
         continue;
-      const int mask = solidFaces(e.cell);
+      const int mask = solidFaces(cell);
       // The cheap test first: addable() may walk around an edge.
-      if (e.tier != kInsideTier && __builtin_popcount(mask) != 1 && !near_[e.cell])
+      if (tier != kInsideTier && __builtin_popcount(mask) != 1 && !near_[cell])
         continue; // an outside cell only to reach a vertex, or near one
-      if (!addable(e.cell, mask))
+      if (!addable(cell, mask))
         continue;
-      add(e.cell);
+      add(cell);
     }
   }
 
@@ -203,7 +222,7 @@ private:
     if (k == 1)
       return !in_solid_[dt_.vertex(c, faces[0])];
     if (k == 2)
-      return !dt_.anyCellAroundEdge(
+      return !dt_.anyCellAroundEdgeBothWays(
           c, faces[0], faces[1], [&](std::uint32_t n) { return out_.solid[n] != 0; });
     return false;
   }
@@ -293,7 +312,7 @@ private:
   const CellLabels& labels_;
   const InflationOptions& options_;
   std::vector<char> in_solid_; // per point
-  std::priority_queue<Candidate> heap_;
+  QuaternaryHeap<Candidate> heap_;
   std::vector<char> near_;   // per cell: may fill a dent (the rescue rings)
   std::vector<char> in_set_; // per cell: in the set on trial
   // Per cell, what the growth asks of each cell it meets, in one byte
@@ -318,7 +337,7 @@ std::pair<bool, bool>
 Inflator::edgeOnBoundary(std::uint32_t c, int i, int j) const
 {
   bool solid[2] = {false, false}, other[2] = {false, false}; // [before, after]
-  dt_.anyCellAroundEdge(c, i, j, [&](std::uint32_t n) {
+  dt_.anyCellAroundEdgeBothWays(c, i, j, [&](std::uint32_t n) {
     (wasSolid(n) ? solid[0] : other[0]) = true;
     (out_.solid[n] ? solid[1] : other[1]) = true;
     return solid[0] && other[0] && solid[1] && other[1];

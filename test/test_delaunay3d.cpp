@@ -986,7 +986,7 @@ expectComplexEuler(const Delaunay3D& dt)
   EXPECT_EQ(2 * f, 4 * c) << "every face in exactly two cells";
 }
 
-/** \brief cellsAroundEdge() gives, for every edge of every cell (finite edges or edges to the
+/** \brief cellsAroundEdge() (and anyCellAroundEdgeBothWays()) gives, for every edge of every cell (finite edges or edges to the
  * infinite vertex), a closed ring starting at that cell, consecutive cells adjacent across a face
  * containing the edge, every cell containing the edge exactly once. */
 void
@@ -1023,6 +1023,24 @@ expectEdgeRings(const Delaunay3D& dt, bool infinite_edges)
         std::sort(sorted.begin(), sorted.end());
         if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
           err << "a cell repeats; ";
+        // The walk both ways round: the same cells, each once, and it stops
+        // at the one asked for (here the ring's middle, the last it meets).
+        std::vector<std::uint32_t> both;
+        const bool stopped = dt.anyCellAroundEdgeBothWays(c, i, j, [&](std::uint32_t x) {
+          both.push_back(x);
+          return false;
+        });
+        std::sort(both.begin(), both.end());
+        if (stopped || both != sorted)
+          err << "the walk both ways round sees other cells than the ring; ";
+        const std::uint32_t middle = ring[ring.size() / 2];
+        std::size_t visits = 0;
+        if (!dt.anyCellAroundEdgeBothWays(c, i, j, [&](std::uint32_t x) {
+              ++visits;
+              return x == middle;
+            }) ||
+            visits > ring.size())
+          err << "the walk both ways round does not stop at the cell asked for; ";
         for (std::size_t k = 0; k < ring.size() && err.str().empty(); ++k) {
           const std::uint32_t a = ring[k], b = ring[(k + 1) % ring.size()];
           if (a >= dt.numCells() || dt.indexOf(a, u) < 0 || dt.indexOf(a, w) < 0) {

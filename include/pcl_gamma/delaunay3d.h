@@ -132,6 +132,17 @@ public:
   {
     return cells_[8 * std::size_t(c) + 4 + i] >> 2;
   }
+  /** \brief A hint that cell \a c will be read soon (a walk whose order
+   * jumps across memory can ask for the next cell while it works on this). */
+  void
+  prefetch(std::uint32_t c) const
+  {
+#if defined(__GNUC__)
+    __builtin_prefetch(&cells_[8 * std::size_t(c)]);
+#else
+    (void)c;
+#endif
+  }
   /** \brief The index j such that neighbor(neighbor(c,i), j) == c. */
   int
   mirrorIndex(std::uint32_t c, int i) const
@@ -197,6 +208,45 @@ public:
   anyCellAroundEdge(std::uint32_t c, int i, int j, Stop stop) const
   {
     return anyFaceAroundEdge(c, i, j, [&](std::uint32_t cur, int) { return stop(cur); });
+  }
+
+  /** \brief The same test, the cells in no fixed order: two walks from \a c,
+   * one each way round, taking turns, so that the two chains of reads from
+   * memory overlap (about half the wait on a long miss each). Only for a
+   * \a stop whose answer does not depend on the order. */
+  template <class Stop>
+  bool
+  anyCellAroundEdgeBothWays(std::uint32_t c, int i, int j, Stop stop) const
+  {
+    if (stop(c))
+      return true;
+    int k = 0;
+    while (k == i || k == j)
+      ++k;
+    const int l = 6 - i - j - k;
+    // One walk crosses the face opposite k first, the other the face
+    // opposite l (so goes round the other way).
+    std::uint32_t a = c, b = c;
+    int ka = k, la = l, kb = l, lb = k;
+    auto step = [this](std::uint32_t& cur, int& kk, int& ll) {
+      const std::uint32_t next = neighbor(cur, kk);
+      const int m = mirrorIndex(cur, kk);
+      kk = indexOf(next, vertex(cur, ll));
+      ll = m;
+      cur = next;
+    };
+    for (;;) {
+      step(a, ka, la);
+      if (a == b)
+        return false; // the walks met: every cell was seen
+      if (stop(a))
+        return true;
+      step(b, kb, lb);
+      if (b == a)
+        return false;
+      if (stop(b))
+        return true;
+    }
   }
 
   /** \brief The same walk, telling \a stop(cell, k) also the face of the cell
