@@ -986,9 +986,9 @@ expectComplexEuler(const Delaunay3D& dt)
   EXPECT_EQ(2 * f, 4 * c) << "every face in exactly two cells";
 }
 
-/** \brief cellsAroundEdge() (and anyCellAroundEdgeBothWays()) gives, for every edge of every cell (finite edges or edges to the
- * infinite vertex), a closed ring starting at that cell, consecutive cells adjacent across a face
- * containing the edge, every cell containing the edge exactly once. */
+/** \brief cellsAroundEdge() (and anyCellAroundEdgeBothWays()) gives, for every edge of every cell
+ * (finite edges or edges to the infinite vertex), a closed ring starting at that cell, consecutive
+ * cells adjacent across a face containing the edge, every cell containing the edge exactly once. */
 void
 expectEdgeRings(const Delaunay3D& dt, bool infinite_edges)
 {
@@ -1035,10 +1035,13 @@ expectEdgeRings(const Delaunay3D& dt, bool infinite_edges)
           err << "the walk both ways round sees other cells than the ring; ";
         const std::uint32_t middle = ring[ring.size() / 2];
         std::size_t visits = 0;
-        if (!dt.anyCellAroundEdgeBothWays(c, i, j, [&](std::uint32_t x) {
-              ++visits;
-              return x == middle;
-            }) ||
+        if (!dt.anyCellAroundEdgeBothWays(c,
+                                          i,
+                                          j,
+                                          [&](std::uint32_t x) {
+                                            ++visits;
+                                            return x == middle;
+                                          }) ||
             visits > ring.size())
           err << "the walk both ways round does not stop at the cell asked for; ";
         for (std::size_t k = 0; k < ring.size() && err.str().empty(); ++k) {
