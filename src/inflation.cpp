@@ -66,6 +66,30 @@ struct Candidate
   }
 };
 
+/** The heap's buckets: the leading \a bits of Candidate::hi (the tier, the
+ * key's sign and exponent, then its mantissa's first bits). */
+struct CandidateBucket
+{
+  unsigned bits;
+  std::size_t
+  operator()(const Candidate& x) const
+  {
+    return std::size_t(x.hi >> (64 - bits));
+  }
+};
+
+/** About one bucket for every 8 cells, up to 2^20 (20 bits: the tier's 2,
+ * the key's sign and exponent, 12, and 6 of its mantissa, 64 buckets a
+ * binade): small inputs do not pay for a million empty heaps. */
+unsigned
+bucketBits(std::size_t cells)
+{
+  unsigned bits = 8;
+  while (bits < 20 && (std::size_t(8) << bits) < cells)
+    ++bits;
+  return bits;
+}
+
 /** Tries of a left-out set: after each failed one the set closes the pinch
  * at the vertex whose link failed, or gives up that vertex's cells. */
 constexpr int kSetAttempts = 64;
@@ -80,6 +104,7 @@ public:
   , labels_(labels)
   , options_(options)
   , in_solid_(dt.numPoints(), 0)
+  , heap_(bucketBits(dt.numCells()), CandidateBucket{bucketBits(dt.numCells())})
   , near_(dt.numCells(), 0)
   , in_set_(dt.numCells(), 0)
   , flags_(dt.numCells(), 0)
@@ -312,7 +337,7 @@ private:
   const CellLabels& labels_;
   const InflationOptions& options_;
   std::vector<char> in_solid_; // per point
-  QuaternaryHeap<Candidate> heap_;
+  BucketedHeap<Candidate, CandidateBucket> heap_;
   std::vector<char> near_;   // per cell: may fill a dent (the rescue rings)
   std::vector<char> in_set_; // per cell: in the set on trial
   // Per cell, what the growth asks of each cell it meets, in one byte

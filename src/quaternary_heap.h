@@ -13,6 +13,7 @@
 // one for the other cannot change a result.
 
 #include <cstddef>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -81,6 +82,95 @@ public:
 
 private:
   std::vector<T> items_;
+};
+
+/**
+ * The same order for millions of candidates, cheaper: one small
+ * QuaternaryHeap per bucket, \a bucket_of(x) in [0, 2^bits), never smaller
+ * for an element that pops later than another; a three-level bitmap finds
+ * the first non-empty bucket. One heap of millions misses the cache at
+ * every level of every pop; the heap of the first bucket mostly does not.
+ * \a BucketOf: std::size_t(const T&). At most 2^24 buckets.
+ */
+template <class T, class BucketOf>
+class BucketedHeap
+{
+public:
+  BucketedHeap(unsigned bits, BucketOf bucket_of)
+  : bucket_of_(bucket_of)
+  , heaps_(std::size_t(1) << bits)
+  , words_(levelSize(heaps_.size()))
+  , middle_(levelSize(words_.size()))
+  , top_(levelSize(middle_.size()))
+  {}
+  bool
+  empty() const
+  {
+    return size_ == 0;
+  }
+  std::size_t
+  size() const
+  {
+    return size_;
+  }
+  const T&
+  top() const
+  {
+    return heaps_[first()].top();
+  }
+  void
+  push(const T& x)
+  {
+    const std::size_t b = bucket_of_(x);
+    heaps_[b].push(x);
+    words_[b / 64] |= bit(b);
+    middle_[b / 4096] |= bit(b / 64);
+    top_[b / 262144] |= bit(b / 4096);
+    ++size_;
+  }
+  void
+  pop()
+  {
+    const std::size_t b = first();
+    heaps_[b].pop();
+    --size_;
+    if (!heaps_[b].empty() || (words_[b / 64] &= ~bit(b)) != 0 ||
+        (middle_[b / 4096] &= ~bit(b / 64)) != 0)
+      return;
+    top_[b / 262144] &= ~bit(b / 4096);
+  }
+
+private:
+  static std::size_t
+  levelSize(std::size_t below)
+  {
+    return (below + 63) / 64;
+  }
+  static std::uint64_t
+  bit(std::size_t i)
+  {
+    return std::uint64_t(1) << (i % 64);
+  }
+  static std::size_t
+  lowest(std::uint64_t w)
+  {
+    return std::size_t(__builtin_ctzll(w));
+  }
+  std::size_t
+  first() const
+  {
+    std::size_t t = 0;
+    while (top_[t] == 0)
+      ++t;
+    const std::size_t m = 64 * t + lowest(top_[t]);
+    const std::size_t w = 64 * m + lowest(middle_[m]);
+    return 64 * w + lowest(words_[w]);
+  }
+
+  BucketOf bucket_of_;
+  std::vector<QuaternaryHeap<T>> heaps_;
+  std::vector<std::uint64_t> words_, middle_, top_;
+  std::size_t size_ = 0;
 };
 
 } // namespace detail
