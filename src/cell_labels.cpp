@@ -6,6 +6,7 @@
 
 #include "face_sphere.h"
 #include "parallel.h"
+#include "prefetch.h"
 
 #include <algorithm>
 #include <array>
@@ -245,6 +246,24 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
   range_pole = {};
   range_cos = {};
 
+  // The depth at which each face's two spheres meet, once per face, on
+  // threads (the flood then reads 16 bytes of its own cell where it read
+  // 32 of each neighbour's, and divides nothing). The cell with the smaller
+  // index writes both sides, so no two threads write one slot. The flood
+  // compares offers as floats: the same labels.
+  std::vector<std::array<float, 4>> depth(nc);
+  parallelFor(nc, threadCount(threads), [&](std::size_t begin, std::size_t end, unsigned) {
+    for (auto c = static_cast<std::uint32_t>(begin); c < end; ++c)
+      for (int i = 0; i < 4; ++i) {
+        const std::uint32_t n = dt.neighbor(c, i);
+        if (n < c)
+          continue;
+        const auto d = float(meetingDepth(sphere[c], radius[c], sphere[n], radius[n]));
+        depth[c][i] = d;
+        depth[n][dt.mirrorIndex(c, i)] = d;
+      }
+  });
+
   out.inside.assign(nc, 0);
   out.confidence.assign(nc, -2.0f);
   BucketQueue queue;
@@ -261,7 +280,9 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
       return;
     best[c][inside] = float(confidence);
     queue.push(Pending{float(confidence), c, std::uint8_t(inside)});
-    dt.prefetch(c); // last in, first out: it is often the next to settle
+    // Last in, first out: it is often the next to settle.
+    dt.prefetch(c);
+    prefetch(&depth[c]);
   };
   auto settle = [&](std::uint32_t c, bool inside, float confidence) {
     finish(c);
@@ -270,7 +291,7 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
     for (int i = 0; i < 4; ++i) {
       const std::uint32_t n = dt.neighbor(c, i);
       if (!done(n))
-        offer(n, inside, meetingDepth(sphere[c], radius[c], sphere[n], radius[n]));
+        offer(n, inside, depth[c][i]);
     }
     for (int i = 0; i < 4; ++i) {
       const std::uint32_t p = dt.vertex(c, i);
@@ -312,17 +333,18 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
     double e[3];
     for (int j = 0; j < 3; ++j)
       e[j] = sphere[b].centre[j] - a[j];
-    const double depth = nw > 0.0 ? std::clamp(dot3(w, e) / (nw * radius[b]), -1.0, 1.0) : 0.0;
-    offer(b, false, depth);
+    const double beyond = nw > 0.0 ? std::clamp(dot3(w, e) / (nw * radius[b]), -1.0, 1.0) : 0.0;
+    offer(b, false, beyond);
   }
   for (std::uint32_t p = 0; p < np; ++p)
     if (on_hull[p])
       offer(pole2[p], true, -pole2_cos[p]);
-  // The flood needs the spheres and the poles only: on millions of points
+  // The flood needs the depths and the poles only: on millions of points
   // it is the pipeline's peak of memory, so the rest goes first.
   unit = std::vector<double>();
   normal = std::vector<double>();
   pole_dir = std::vector<double>();
+  sphere = std::vector<Sphere>();
 
   while (!queue.empty()) {
     const Pending e = queue.pop();
