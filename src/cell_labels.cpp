@@ -146,7 +146,8 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
   // along the sum of its hull faces' area normals.
   std::vector<double> normal(3 * np, 0.0);
   std::vector<char> on_hull(np, 0);
-  for (const auto& hf : dt.hullFaces()) {
+  const std::vector<std::pair<std::uint32_t, int>> hull = dt.hullFaces(threads);
+  for (const auto& hf : hull) {
     std::uint32_t t[3];
     dt.hullTriangle(hf.first, t);
     const double *a = point(t[0]), *b = point(t[1]), *c = point(t[2]);
@@ -310,12 +311,10 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
     for (std::uint32_t c = 0; c < nc; ++c)
       if ((*seen)[c])
         settle(c, false, 1.0f);
-  for (std::uint32_t c = 0; c < nc; ++c) {
-    if (!dt.isInfinite(c))
-      continue;
+  for (const auto& hf : hull) { // the infinite cells, in cell order
+    const std::uint32_t c = hf.first;
     finish(c);
-    const int k = dt.infiniteIndex(c);
-    const std::uint32_t b = dt.neighbor(c, k);
+    const std::uint32_t b = dt.neighbor(c, hf.second);
     if (!std::isfinite(radius[b])) {
       offer(b, false, 0.0);
       continue;

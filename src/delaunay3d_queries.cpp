@@ -6,6 +6,7 @@
 
 #include "cell_faces.h"
 #include "delaunay3d_conflict.h"
+#include "parallel.h"
 
 #include <pcl_gamma/delaunay3d.h>
 #include <pcl_gamma/predicates.h>
@@ -51,14 +52,21 @@ Delaunay3D::incidentCells() const
 }
 
 std::vector<std::pair<std::uint32_t, int>>
-Delaunay3D::hullFaces() const
+Delaunay3D::hullFaces(unsigned threads) const
 {
-  std::vector<std::pair<std::uint32_t, int>> faces;
-  for (std::uint32_t c = 0; c < numCells(); ++c) {
-    const int k = infiniteIndex(c);
-    if (k >= 0)
-      faces.emplace_back(c, k);
-  }
+  // Each range of cells keeps its own, joined in range order.
+  const unsigned parts = std::min(detail::threadCount(threads), 8u);
+  std::vector<std::vector<std::pair<std::uint32_t, int>>> found(parts);
+  detail::parallelFor(numCells(), parts, [&](std::size_t begin, std::size_t end, unsigned t) {
+    for (auto c = static_cast<std::uint32_t>(begin); c < end; ++c) {
+      const int k = infiniteIndex(c);
+      if (k >= 0)
+        found[t].emplace_back(c, k);
+    }
+  });
+  std::vector<std::pair<std::uint32_t, int>> faces = std::move(found[0]);
+  for (unsigned t = 1; t < parts; ++t)
+    faces.insert(faces.end(), found[t].begin(), found[t].end());
   return faces;
 }
 

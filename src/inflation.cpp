@@ -6,6 +6,7 @@
 
 #include "cell_faces.h"
 #include "hull_check.h"
+#include "parallel.h"
 #include "quaternary_heap.h"
 #include "vertex_link.h"
 
@@ -110,9 +111,12 @@ public:
   , flags_(dt.numCells(), 0)
   {
     out_.solid.assign(dt.numCells(), 0);
-    for (std::uint32_t c = 0; c < dt.numCells(); ++c)
-      flags_[c] = std::uint8_t((dt.isInfinite(c) ? kInfinite : 0) |
-                               (labels.inside[c] ? kInside : 0) | (isSeen(c) ? kSeen : 0));
+    parallelFor(
+        dt.numCells(), threadCount(options.threads), [&](std::size_t b, std::size_t e, unsigned) {
+          for (auto c = static_cast<std::uint32_t>(b); c < e; ++c)
+            flags_[c] = std::uint8_t((dt.isInfinite(c) ? kInfinite : 0) |
+                                     (labels.inside[c] ? kInside : 0) | (isSeen(c) ? kSeen : 0));
+        });
   }
 
   Inflation
@@ -120,10 +124,21 @@ public:
   {
     // The seed: the largest circumsphere among the cells labelled inside
     // (that no line of sight meets).
+    // Each range of cells finds its own, the first on a tie; merged in range
+    // order, that is the first in cell order.
+    const unsigned parts = std::min(threadCount(options_.threads), 8u);
+    std::vector<std::uint32_t> seeds(parts, Delaunay3D::kNone);
+    auto larger = [&](std::uint32_t c, std::uint32_t than) {
+      return than == Delaunay3D::kNone || labels_.radius[c] > labels_.radius[than];
+    };
+    parallelFor(dt_.numCells(), parts, [&](std::size_t b, std::size_t e, unsigned t) {
+      for (auto c = static_cast<std::uint32_t>(b); c < e; ++c)
+        if ((flags_[c] & (kInside | kInfinite | kSeen)) == kInside && larger(c, seeds[t]))
+          seeds[t] = c;
+    });
     std::uint32_t seed = Delaunay3D::kNone;
-    for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
-      if (labels_.inside[c] && !dt_.isInfinite(c) && !isSeen(c) &&
-          (seed == Delaunay3D::kNone || labels_.radius[c] > labels_.radius[seed]))
+    for (const std::uint32_t c : seeds)
+      if (c != Delaunay3D::kNone && larger(c, seed))
         seed = c;
     if (seed == Delaunay3D::kNone)
       return out_;

@@ -59,6 +59,9 @@ struct InflationOptions
   /** With seen: how many lines of sight meet each cell; the rescue adds
    * those met by the fewest first. */
   const std::vector<std::uint32_t>* lines_per_cell = nullptr;
+  /** Threads for the passes over all cells (0: one per hardware thread);
+   * the result does not depend on it. */
+  unsigned threads = 1;
   /** Called now and then with the fraction of vertices reached; false
    * cancels (Inflation::cancelled). */
   std::function<bool(double)> progress;

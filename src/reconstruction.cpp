@@ -79,6 +79,7 @@ inflateOnce(const Delaunay3D& dt,
   detail::InflationOptions iopt;
   iopt.seen = seen;
   iopt.lines_per_cell = lines_per_cell;
+  iopt.threads = options.threads;
   if (options.progress)
     iopt.progress = [&](double fraction) { return options.progress("constriction", fraction); };
   detail::Inflation grown = detail::inflate(dt, labels, iopt);

@@ -186,9 +186,10 @@ public:
 
   /** \brief Convex-hull faces as (infinite cell, index of kInfinite); the hull
    * face is the face of that cell opposite kInfinite, and the finite cell
-   * behind it is neighbor(cell, index). */
+   * behind it is neighbor(cell, index). In cell order, found on \a threads
+   * (0: one per hardware thread). */
   std::vector<std::pair<std::uint32_t, int>>
-  hullFaces() const;
+  hullFaces(unsigned threads = 1) const;
 
   /** \brief Hull face of infinite cell \a c as vertex ids, ordered so that its
    * normal (right-hand rule) points out of the hull. */
