@@ -134,23 +134,49 @@ private:
     v[2] = dt_.vertex(f.cell, k[1]);
   }
 
-  /** Walks the cells around edge (a, b) from \a cell, which holds it. */
+  /** Walks the cells around edge (a, b) from \a cell, which holds it: two
+   * walks, one each way round, taking turns, so that their reads from memory
+   * overlap. Each cell is seen once and each face between two of them
+   * crossed once; the two boundary faces are found in either order (on the
+   * solid's 2-manifold boundary an edge has exactly two). */
   EdgeRing
   ring(std::uint32_t a, std::uint32_t b, std::uint32_t cell) const
   {
     EdgeRing r;
     int solid_cells = 0, open_cells = 0;
     std::uint32_t last_solid = kNone, last_open = kNone;
-    dt_.anyFaceAroundEdge(
-        cell, dt_.indexOf(cell, a), dt_.indexOf(cell, b), [&](std::uint32_t cur, int k) {
-          (solid_[cur] ? solid_cells : open_cells) += 1;
-          (solid_[cur] ? last_solid : last_open) = cur;
-          const std::uint32_t next = dt_.neighbor(cur, k);
-          if (solid_[cur] != solid_[next] && r.transitions++ < 2)
-            r.faces[r.transitions - 1] =
-                solid_[cur] ? Face{cur, k} : Face{next, dt_.mirrorIndex(cur, k)};
-          return false;
-        });
+    auto see = [&](std::uint32_t c) {
+      (solid_[c] ? solid_cells : open_cells) += 1;
+      (solid_[c] ? last_solid : last_open) = c;
+    };
+    struct Walk
+    {
+      std::uint32_t cur;
+      int k, l; // crosses the face opposite k next; l: the other vertex off the edge
+    };
+    const int i = dt_.indexOf(cell, a), j = dt_.indexOf(cell, b);
+    int k0 = 0;
+    while (k0 == i || k0 == j)
+      ++k0;
+    const int l0 = 6 - i - j - k0;
+    Walk w[2] = {{cell, k0, l0}, {cell, l0, k0}};
+    see(cell);
+    // Crosses one face; false when it comes to the cell the other walk is in.
+    auto step = [&](Walk& x, const Walk& other) {
+      const std::uint32_t next = dt_.neighbor(x.cur, x.k);
+      const int m = dt_.mirrorIndex(x.cur, x.k);
+      if (solid_[x.cur] != solid_[next] && r.transitions++ < 2)
+        r.faces[r.transitions - 1] = solid_[x.cur] ? Face{x.cur, x.k} : Face{next, m};
+      x.k = dt_.indexOf(next, dt_.vertex(x.cur, x.l));
+      x.l = m;
+      x.cur = next;
+      if (next == other.cur)
+        return false;
+      see(next);
+      return true;
+    };
+    while (step(w[0], w[1]) && step(w[1], w[0])) {
+    }
     if (solid_cells == 1)
       r.lone = last_solid;
     else if (open_cells == 1 && !dt_.isInfinite(last_open))
