@@ -10,12 +10,8 @@
 // pages only on request (THP "madvise", Debian's default), glibc's malloc
 // asks for them when its tunable glibc.malloc.hugetlb=1 is set; tunables are
 // read only when a process starts, so the program starts itself once more
-// with it set. It also keeps what the stages free for the next ones (no
-// mmap per large block, no trimming of the heap's top): a fresh page costs a
-// fault and zeroing, and the stages allocate and free arrays of a few bytes
-// a cell one after another (about 0.5 s of 10 at 10^6, with the same peak).
-// Not when the caller set GLIBC_TUNABLES (to anything, even empty: that is
-// how to turn this off), and nothing happens where exec fails.
+// with it set. Not when the caller set GLIBC_TUNABLES (to anything, even
+// empty: that is how to turn this off), and nothing happens where exec fails.
 
 #include <cstdlib>
 #include <cstring>
@@ -26,11 +22,6 @@
 
 namespace pcl_gamma_samples
 {
-
-/** Huge pages; every block from the heap, whose top is never given back
- * (the trim threshold is 1 TiB). */
-constexpr const char* kTunables = "glibc.malloc.hugetlb=1:glibc.malloc.mmap_max=0:"
-                                  "glibc.malloc.trim_threshold=1099511627776";
 
 /** Does this process's malloc use huge pages (the tunable was set when it
  * started)? */
@@ -49,7 +40,7 @@ startWithHugePages(char** argv)
 #ifdef __GLIBC__
   if (std::getenv("GLIBC_TUNABLES") != nullptr)
     return;
-  if (setenv("GLIBC_TUNABLES", kTunables, 1) != 0)
+  if (setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1) != 0)
     return;
   execv("/proc/self/exe", argv);
   unsetenv("GLIBC_TUNABLES"); // exec failed: go on as we are

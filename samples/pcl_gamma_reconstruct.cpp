@@ -365,15 +365,16 @@ jsonStats(const Run& run, const pcl_gamma_samples::FileReconstruction& f, double
  * megabytes, stage after stage; glibc maps each one afresh and returns it
  * on free, so every stage pays the page faults of first touching its memory
  * again (1.1 s of 15.7 s at 10^6 points). A program that ends after one mesh
- * can keep what it freed: requests up to 64 MiB from the heap, which is
- * never trimmed. Larger ones are still mapped: kept in the heap, they left
- * holes that later stages could not use (at 10^7 points, 807 bytes a point
- * at the peak became 870 with 256 MiB, 917 with no limit). */
+ * can keep what it freed: every request from the heap, which is never
+ * trimmed. (Until the labels freed their circumcentres before the flood,
+ * the heap's holes raised the peak at 10^7 points from 807 to 917 bytes a
+ * point, and only requests up to 64 MiB came from the heap; now all of them
+ * save 0.3-0.5 s of 9 at 10^6 and cost 874 -> 890 at 10^7.) */
 void
 keepFreedMemory()
 {
 #ifdef __GLIBC__
-  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, INT_MAX);
 #endif
 }

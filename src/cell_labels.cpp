@@ -265,6 +265,34 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
       }
   });
 
+  // The cells behind the hull: cos = n . (centre - a) / R for the half-space
+  // beyond the hull face, n its outward unit normal.
+  std::vector<double> beyond(hull.size(), 0.0);
+  for (std::size_t h = 0; h < hull.size(); ++h) {
+    const std::uint32_t b = dt.neighbor(hull[h].first, hull[h].second);
+    if (!std::isfinite(radius[b]))
+      continue;
+    std::uint32_t t[3];
+    dt.hullTriangle(hull[h].first, t);
+    const double *a = point(t[0]), *p = point(t[1]), *q = point(t[2]);
+    const double u[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]};
+    const double v[3] = {q[0] - a[0], q[1] - a[1], q[2] - a[2]};
+    const double w[3] = {
+        u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const double nw = std::sqrt(dot3(w, w));
+    double e[3];
+    for (int j = 0; j < 3; ++j)
+      e[j] = sphere[b].centre[j] - a[j];
+    if (nw > 0.0)
+      beyond[h] = std::clamp(dot3(w, e) / (nw * radius[b]), -1.0, 1.0);
+  }
+  // The flood needs the depths and the poles only: on millions of points
+  // it is the pipeline's peak of memory, so the rest goes first.
+  unit = std::vector<double>();
+  normal = std::vector<double>();
+  pole_dir = std::vector<double>();
+  sphere = std::vector<Sphere>();
+
   out.inside.assign(nc, 0);
   out.confidence.assign(nc, -2.0f);
   BucketQueue queue;
@@ -311,39 +339,13 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
     for (std::uint32_t c = 0; c < nc; ++c)
       if ((*seen)[c])
         settle(c, false, 1.0f);
-  for (const auto& hf : hull) { // the infinite cells, in cell order
-    const std::uint32_t c = hf.first;
-    finish(c);
-    const std::uint32_t b = dt.neighbor(c, hf.second);
-    if (!std::isfinite(radius[b])) {
-      offer(b, false, 0.0);
-      continue;
-    }
-    // The half-space beyond the hull face: cos = n . (centre - a) / R, n the
-    // outward unit normal.
-    std::uint32_t t[3];
-    dt.hullTriangle(c, t);
-    const double *a = point(t[0]), *p = point(t[1]), *q = point(t[2]);
-    const double u[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]};
-    const double v[3] = {q[0] - a[0], q[1] - a[1], q[2] - a[2]};
-    const double w[3] = {
-        u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-    const double nw = std::sqrt(dot3(w, w));
-    double e[3];
-    for (int j = 0; j < 3; ++j)
-      e[j] = sphere[b].centre[j] - a[j];
-    const double beyond = nw > 0.0 ? std::clamp(dot3(w, e) / (nw * radius[b]), -1.0, 1.0) : 0.0;
-    offer(b, false, beyond);
+  for (std::size_t h = 0; h < hull.size(); ++h) { // the infinite cells, in cell order
+    finish(hull[h].first);
+    offer(dt.neighbor(hull[h].first, hull[h].second), false, beyond[h]);
   }
   for (std::uint32_t p = 0; p < np; ++p)
     if (on_hull[p])
       offer(pole2[p], true, -pole2_cos[p]);
-  // The flood needs the depths and the poles only: on millions of points
-  // it is the pipeline's peak of memory, so the rest goes first.
-  unit = std::vector<double>();
-  normal = std::vector<double>();
-  pole_dir = std::vector<double>();
-  sphere = std::vector<Sphere>();
 
   while (!queue.empty()) {
     const Pending e = queue.pop();
