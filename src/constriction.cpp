@@ -10,6 +10,7 @@
 #include "constraint_faces.h"
 #include "face_sphere.h"
 #include "hull_check.h"
+#include "quaternary_heap.h"
 #include "signed_volume.h"
 #include "vertex_link.h"
 
@@ -38,94 +39,35 @@ struct HeapEntry
 };
 
 /**
- * A 4-ary min-heap of HeapEntry. The smallest key comes first; equal keys
- * are ordered by the cells' sorted vertex ids (DESIGN §1.2), so the result
- * does not depend on how cells happen to be numbered. Millions of entries do
- * not fit in cache: four children per node halve the levels of a binary heap
- * and read one cache line per level.
+ * The removal order: the smallest key first; equal keys are ordered by the
+ * cells' sorted vertex ids (DESIGN §1.2), so the result does not depend on
+ * how cells happen to be numbered. As QuaternaryHeap's Compare: true when
+ * \a x comes after \a y.
  */
-class CellHeap
+struct Later
 {
-public:
-  explicit CellHeap(const Delaunay3D& dt) : dt_(dt) {}
-
+  const Delaunay3D* dt;
   bool
-  empty() const
-  {
-    return a_.empty();
-  }
-
-  void
-  clear()
-  {
-    a_.clear();
-  }
-  const HeapEntry&
-  top() const
-  {
-    return a_.front();
-  }
-  void
-  push(const HeapEntry& e)
-  {
-    std::size_t i = a_.size();
-    a_.push_back(e);
-    while (i > 0) {
-      const std::size_t parent = (i - 1) / 4;
-      if (!before(e, a_[parent]))
-        break;
-      a_[i] = a_[parent];
-      i = parent;
-    }
-    a_[i] = e;
-  }
-  void
-  pop()
-  {
-    const HeapEntry last = a_.back();
-    a_.pop_back();
-    if (a_.empty())
-      return;
-    std::size_t i = 0;
-    const std::size_t n = a_.size();
-    for (;;) {
-      const std::size_t first = 4 * i + 1;
-      if (first >= n)
-        break;
-      std::size_t best = first;
-      const std::size_t end = std::min(first + 4, n);
-      for (std::size_t c = first + 1; c < end; ++c)
-        if (before(a_[c], a_[best]))
-          best = c;
-      if (!before(a_[best], last))
-        break;
-      a_[i] = a_[best];
-      i = best;
-    }
-    a_[i] = last;
-  }
-
-private:
-  bool
-  before(const HeapEntry& x, const HeapEntry& y) const
+  operator()(const HeapEntry& x, const HeapEntry& y) const
   {
     if (x.key != y.key)
-      return x.key < y.key;
+      return y.key < x.key;
     if (x.cell == y.cell)
       return false;
     std::uint32_t vx[4], vy[4];
     for (int i = 0; i < 4; ++i) {
-      vx[i] = dt_.vertex(x.cell, i);
-      vy[i] = dt_.vertex(y.cell, i);
+      vx[i] = dt->vertex(x.cell, i);
+      vy[i] = dt->vertex(y.cell, i);
     }
     std::sort(vx, vx + 4);
     std::sort(vy, vy + 4);
-    return std::lexicographical_compare(vx, vx + 4, vy, vy + 4);
+    return std::lexicographical_compare(vy, vy + 4, vx, vx + 4);
   }
-
-  const Delaunay3D& dt_;
-  std::vector<HeapEntry> a_;
 };
+
+/** Millions of entries do not fit in cache: four children per node halve
+ * the levels of a binary heap and read one cache line per level. */
+using CellHeap = detail::QuaternaryHeap<HeapEntry, Later>;
 
 class Constrictor
 {
@@ -135,7 +77,7 @@ public:
   , options_(options)
   , state_(dt.numCells())
   , on_hull_(dt.numPoints(), 0)
-  , heap_(dt)
+  , heap_(Later{&dt})
   , kept_(options.kept_faces)
   {}
 

@@ -5,7 +5,7 @@
 #pragma once
 
 // A priority queue with std::priority_queue's order (top() is the largest
-// by operator<) for the growth's and the flips' millions of candidates. Each
+// by Compare, std::less by default) for millions of candidates. Each
 // node has four children, stored side by side: a pop goes half as deep as
 // in a binary heap, and the four keys it compares at each level lie in one
 // or two cache lines instead of four. With a total order (no two elements
@@ -14,6 +14,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -22,10 +23,11 @@ namespace pcl_gamma
 namespace detail
 {
 
-template <class T>
+template <class T, class Compare = std::less<T>>
 class QuaternaryHeap
 {
 public:
+  explicit QuaternaryHeap(Compare less = Compare()) : less_(less) {}
   bool
   empty() const
   {
@@ -42,13 +44,18 @@ public:
     return items_.front();
   }
   void
+  clear()
+  {
+    items_.clear();
+  }
+  void
   push(const T& x)
   {
     std::size_t i = items_.size();
     items_.push_back(x);
     while (i > 0) {
       const std::size_t parent = (i - 1) / 4;
-      if (!(items_[parent] < x))
+      if (!less_(items_[parent], x))
         break;
       items_[i] = items_[parent];
       i = parent;
@@ -71,8 +78,8 @@ public:
       std::size_t best = first;
       const std::size_t end = first + 4 < n ? first + 4 : n;
       for (std::size_t k = first + 1; k < end; ++k)
-        best = items_[best] < items_[k] ? k : best; // a conditional move, not a branch
-      if (!(last < items_[best]))
+        best = less_(items_[best], items_[k]) ? k : best; // a conditional move, not a branch
+      if (!less_(last, items_[best]))
         break;
       items_[i] = items_[best];
       i = best;
@@ -81,6 +88,7 @@ public:
   }
 
 private:
+  Compare less_;
   std::vector<T> items_;
 };
 
