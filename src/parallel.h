@@ -27,7 +27,9 @@ threadCount(unsigned requested)
 {
   if (requested > 0)
     return requested;
-  const unsigned hw = std::thread::hardware_concurrency();
+  // Asked once: glibc reads it from /sys each time (a file opened, read and
+  // closed), which small inputs paid at every loop.
+  static const unsigned hw = std::thread::hardware_concurrency();
   return hw > 0 ? hw : 1;
 }
 
