@@ -37,7 +37,7 @@ endif()
 # (test/hamilton_validator.cpp, which needs Boost.Multiprecision and the
 # library's private headers), `planar` polygons with its polygon validator.
 add_executable(pcl_gamma_bench main.cpp reconstruct.cpp distance.cpp mesh_distance.cpp
-  compare.cpp sight_lines.cpp planar.cpp afsr.cpp ${PROJECT_SOURCE_DIR}/test/hamilton_validator.cpp
+  compare.cpp sight_lines.cpp planar.cpp afsr.cpp small.cpp ${PROJECT_SOURCE_DIR}/test/hamilton_validator.cpp
   ${PROJECT_SOURCE_DIR}/test/polygon_validator.cpp)
 target_include_directories(pcl_gamma_bench PRIVATE ${PROJECT_SOURCE_DIR}/test
   ${PROJECT_SOURCE_DIR}/samples

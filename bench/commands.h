@@ -42,4 +42,9 @@ runPlanar(int argc, char** argv);
 int
 runAfsr(int argc, char** argv);
 
+/** \brief `pcl_gamma_bench small N CLOUDS [--repeat R]`: the time of one
+ * reconstruct() on each of CLOUDS small Gaussian clouds of N points. */
+int
+runSmall(int argc, char** argv);
+
 } // namespace pcl_gamma_bench

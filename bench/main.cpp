@@ -68,6 +68,10 @@ const char* const kUsage =
     "      do not pay first-touch page faults. Default: off (a cold build).\n"
     "      --threads T: our build on T threads (0: all; default 1), and with\n"
     "      --vs-cgal CGAL's parallel build (Parallel_tag, TBB) on as many.\n"
+    "  pcl_gamma_bench small N CLOUDS [--repeat R]\n"
+    "      reconstruct() with the default options on each of CLOUDS clouds of N\n"
+    "      Gaussian points (std::mt19937, seed 1), one after another; one JSON\n"
+    "      line with ms_per_cloud, the median over R passes (default 3).\n"
     "  pcl_gamma_bench gen KIND N SEED FILE.xyz\n"
     "      Write N points drawn with std::mt19937_64(SEED). KIND is one of\n"
     "      cube      uniform in [0,1]^3\n"
@@ -578,6 +582,8 @@ main(int argc, char** argv)
       return pcl_gamma_bench::runPlanar(argc, argv);
     if (command == "afsr")
       return pcl_gamma_bench::runAfsr(argc, argv);
+    if (command == "small")
+      return pcl_gamma_bench::runSmall(argc, argv);
     if (command == "--help" || command == "-h" || command == "help") {
       std::fputs(kUsage, stdout);
       return 0;
