@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
-#include <queue>
 #include <utility>
 
 namespace pcl_gamma
