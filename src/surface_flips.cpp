@@ -152,27 +152,22 @@ private:
     struct Walk
     {
       std::uint32_t cur;
-      int k, l; // crosses the face opposite k next; l: the other vertex off the edge
+      int k, l; // as in Delaunay3D::stepAroundEdge()
     };
-    const int i = dt_.indexOf(cell, a), j = dt_.indexOf(cell, b);
-    int k0 = 0;
-    while (k0 == i || k0 == j)
-      ++k0;
-    const int l0 = 6 - i - j - k0;
+    int k0, l0;
+    Delaunay3D::offEdge(dt_.indexOf(cell, a), dt_.indexOf(cell, b), k0, l0);
     Walk w[2] = {{cell, k0, l0}, {cell, l0, k0}};
     see(cell);
     // Crosses one face; false when it comes to the cell the other walk is in.
     auto step = [&](Walk& x, const Walk& other) {
-      const std::uint32_t next = dt_.neighbor(x.cur, x.k);
-      const int m = dt_.mirrorIndex(x.cur, x.k);
-      if (solid_[x.cur] != solid_[next] && r.transitions++ < 2)
-        r.faces[r.transitions - 1] = solid_[x.cur] ? Face{x.cur, x.k} : Face{next, m};
-      x.k = dt_.indexOf(next, dt_.vertex(x.cur, x.l));
-      x.l = m;
-      x.cur = next;
-      if (next == other.cur)
+      const std::uint32_t from = x.cur;
+      const int k = x.k;
+      dt_.stepAroundEdge(x.cur, x.k, x.l); // x.l: the crossed face's index in x.cur
+      if (solid_[from] != solid_[x.cur] && r.transitions++ < 2)
+        r.faces[r.transitions - 1] = solid_[from] ? Face{from, k} : Face{x.cur, x.l};
+      if (x.cur == other.cur)
         return false;
-      see(next);
+      see(x.cur);
       return true;
     };
     while (step(w[0], w[1]) && step(w[1], w[0])) {

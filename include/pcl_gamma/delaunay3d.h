@@ -211,45 +211,6 @@ public:
     return anyFaceAroundEdge(c, i, j, [&](std::uint32_t cur, int) { return stop(cur); });
   }
 
-  /** \brief The same test, the cells in no fixed order: two walks from \a c,
-   * one each way round, taking turns, so that the two chains of reads from
-   * memory overlap (about half the wait on a long miss each). Only for a
-   * \a stop whose answer does not depend on the order. */
-  template <class Stop>
-  bool
-  anyCellAroundEdgeBothWays(std::uint32_t c, int i, int j, Stop stop) const
-  {
-    if (stop(c))
-      return true;
-    int k = 0;
-    while (k == i || k == j)
-      ++k;
-    const int l = 6 - i - j - k;
-    // One walk crosses the face opposite k first, the other the face
-    // opposite l (so goes round the other way).
-    std::uint32_t a = c, b = c;
-    int ka = k, la = l, kb = l, lb = k;
-    auto step = [this](std::uint32_t& cur, int& kk, int& ll) {
-      const std::uint32_t next = neighbor(cur, kk);
-      const int m = mirrorIndex(cur, kk);
-      kk = indexOf(next, vertex(cur, ll));
-      ll = m;
-      cur = next;
-    };
-    for (;;) {
-      step(a, ka, la);
-      if (a == b)
-        return false; // the walks met: every cell was seen
-      if (stop(a))
-        return true;
-      step(b, kb, lb);
-      if (b == a)
-        return false;
-      if (stop(b))
-        return true;
-    }
-  }
-
   /** \brief The same walk, telling \a stop(cell, k) also the face of the cell
    * it crosses next: the one opposite its vertex k, which holds the edge and
    * is shared with the next cell around it. */
@@ -257,23 +218,73 @@ public:
   bool
   anyFaceAroundEdge(std::uint32_t c, int i, int j, Stop stop) const
   {
-    int k = 0;
-    while (k == i || k == j)
-      ++k;
-    int l = 6 - i - j - k; // the four positions are i, j, k, l
+    int k, l;
+    offEdge(i, j, k, l);
     std::uint32_t cur = c;
     do {
       if (stop(cur, k))
         return true;
-      // Cross the face opposite k: it holds the edge and vertex(cur, l).
-      const std::uint32_t next = neighbor(cur, k);
-      const int m = mirrorIndex(cur, k);
-      k = indexOf(next, vertex(cur, l));
-      l = m;
-      cur = next;
+      stepAroundEdge(cur, k, l);
     }
     while (cur != c);
     return false;
+  }
+
+  /** \brief The same test as anyCellAroundEdge(), the cells in no fixed
+   * order: two walks from \a c, one each way round, taking turns, so that
+   * the two chains of reads from memory overlap (about half the wait on a
+   * long miss each). Only for a \a stop whose answer does not depend on the
+   * order. */
+  template <class Stop>
+  bool
+  anyCellAroundEdgeBothWays(std::uint32_t c, int i, int j, Stop stop) const
+  {
+    if (stop(c))
+      return true;
+    int k, l;
+    offEdge(i, j, k, l);
+    // One walk crosses the face opposite k first, the other the face
+    // opposite l (so goes round the other way).
+    std::uint32_t a = c, b = c;
+    int ka = k, la = l, kb = l, lb = k;
+    for (;;) {
+      stepAroundEdge(a, ka, la);
+      if (a == b)
+        return false; // the walks met: every cell was seen
+      if (stop(a))
+        return true;
+      stepAroundEdge(b, kb, lb);
+      if (b == a)
+        return false;
+      if (stop(b))
+        return true;
+    }
+  }
+
+  /** \brief For edge (vertex(c, i), vertex(c, j)): the other two positions,
+   * \a k < \a l (the four positions are i, j, k, l). */
+  static void
+  offEdge(int i, int j, int& k, int& l)
+  {
+    k = 0;
+    while (k == i || k == j)
+      ++k;
+    l = 6 - i - j - k;
+  }
+
+  /** \brief One step of a walk round an edge of \a cur, whose other two
+   * positions are \a k and \a l: across the face opposite k (it holds the
+   * edge and vertex(cur, l)) to the next cell, which \a cur becomes; \a k
+   * and \a l become its positions the same way, l the one opposite the
+   * face just crossed (mirrorIndex()). */
+  void
+  stepAroundEdge(std::uint32_t& cur, int& k, int& l) const
+  {
+    const std::uint32_t next = neighbor(cur, k);
+    const int m = mirrorIndex(cur, k);
+    k = indexOf(next, vertex(cur, l));
+    l = m;
+    cur = next;
   }
 
   /**
