@@ -49,6 +49,7 @@ add_library(pcl_gamma SHARED
   src/lens_predicate.cpp
   src/spatial_sort.cpp
   src/delaunay3d.cpp
+  src/delaunay3d_conflict.cpp
   src/delaunay3d_order.cpp
   src/delaunay3d_queries.cpp
   src/delaunay2d.cpp

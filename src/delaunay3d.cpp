@@ -430,16 +430,14 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
         w.checked.push_back(n);
       }
       {
-        Worker::BoundaryFace f;
+        // Written in place: a copy of a face built on the stack field by
+        // field stalls on the load of the whole (store forwarding fails).
+        Worker::BoundaryFace& f = w.boundary.emplace_back();
         const std::uint32_t* cv = cell(c);
-        f.v[0] = cv[0] & ~kMark;
-        f.v[1] = cv[1];
-        f.v[2] = cv[2];
-        f.v[3] = cv[3];
-        f.v[i] = p;
+        for (int j = 0; j < 4; ++j)
+          f.v[j] = j == i ? p : cv[j] & ~kMark;
         f.outer = adj;
         f.i = i;
-        w.boundary.push_back(f);
       }
     }
   }

@@ -56,35 +56,31 @@ public:
   bool
   inConflict(const std::uint32_t* v, std::uint32_t p) const
   {
-    const std::uint32_t w[4] = {v[0] & 0x7fffffffu, v[1] & 0x7fffffffu, v[2], v[3]};
-    int inf = -1;
-    for (int i = 0; i < 4; ++i)
-      if (w[i] == Delaunay3D::kInfinite)
-        inf = i;
+    const std::uint32_t a = v[0] & 0x7fffffffu, b = v[1] & 0x7fffffffu;
+    if (a == Delaunay3D::kInfinite || b == Delaunay3D::kInfinite ||
+        v[2] == Delaunay3D::kInfinite || v[3] == Delaunay3D::kInfinite)
+      return inConflictInfinite(v, p);
+    // The finite case is most of the build's tests: kept small enough to be
+    // inlined into the cavity search, the rest out of line.
+    const double *pa = point(a), *pb = point(b), *pc = point(v[2]), *pd = point(v[3]);
     const double* q = point(p);
-    if (inf < 0) {
-      const double *a = point(w[0]), *b = point(w[1]), *c = point(w[2]), *d = point(w[3]);
-      const int s = moderate_ ? predicates::detail::insphereModerate(a, b, c, d, q)
-                              : predicates::insphere(a, b, c, d, q);
-      if (s != 0)
-        return s > 0;
-      return predicates::detail::insphereTieBreakLex(a, b, c, d, q) > 0;
+    if (moderate_) {
+      const int s = predicates::filters::insphereFilter(pa, pb, pc, pd, q);
+      if (s != predicates::filters::kUndecided)
+        return s < 0; // Shewchuk's sign is the opposite of ours
     }
-    const double* x[4];
-    for (int i = 0; i < 4; ++i)
-      x[i] = i == inf ? q : point(w[i]);
-    const int o = orient(x[0], x[1], x[2], x[3]);
-    if (o != 0)
-      return o > 0;
-    const double* f[3];
-    int m = 0;
-    for (int i = 0; i < 4; ++i)
-      if (i != inf)
-        f[m++] = x[i];
-    return predicates::coplanarIncirclePerturbedLex(f[0], f[1], f[2], q) > 0;
+    return inSphereSlow(pa, pb, pc, pd, q);
   }
 
 private:
+  /** The finite case when the filter cannot decide: exact, then the tie-break. */
+  bool
+  inSphereSlow(const double* a, const double* b, const double* c, const double* d, const double* q)
+      const;
+  /** inConflict() for a cell with the vertex at infinity. */
+  bool
+  inConflictInfinite(const std::uint32_t* v, std::uint32_t p) const;
+
   const double* coords_;
   bool moderate_;
 };
