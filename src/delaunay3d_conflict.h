@@ -57,15 +57,15 @@ public:
   inConflict(const std::uint32_t* v, std::uint32_t p) const
   {
     const std::uint32_t a = v[0] & 0x7fffffffu, b = v[1] & 0x7fffffffu;
-    if (a == Delaunay3D::kInfinite || b == Delaunay3D::kInfinite ||
-        v[2] == Delaunay3D::kInfinite || v[3] == Delaunay3D::kInfinite)
+    if (a == Delaunay3D::kInfinite || b == Delaunay3D::kInfinite || v[2] == Delaunay3D::kInfinite ||
+        v[3] == Delaunay3D::kInfinite)
       return inConflictInfinite(v, p);
     // The finite case is most of the build's tests: kept small enough to be
     // inlined into the cavity search, the rest out of line.
     const double *pa = point(a), *pb = point(b), *pc = point(v[2]), *pd = point(v[3]);
     const double* q = point(p);
     if (moderate_) {
-      const int s = predicates::filters::insphereFilter(pa, pb, pc, pd, q);
+      const int s = predicates::filters::insphereFilterMaxBound(pa, pb, pc, pd, q);
       if (s != predicates::filters::kUndecided)
         return s < 0; // Shewchuk's sign is the opposite of ours
     }
@@ -75,8 +75,8 @@ public:
 private:
   /** The finite case when the filter cannot decide: exact, then the tie-break. */
   bool
-  inSphereSlow(const double* a, const double* b, const double* c, const double* d, const double* q)
-      const;
+  inSphereSlow(
+      const double* a, const double* b, const double* c, const double* d, const double* q) const;
   /** inConflict() for a cell with the vertex at infinity. */
   bool
   inConflictInfinite(const std::uint32_t* v, std::uint32_t p) const;

@@ -15,6 +15,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace pcl_gamma
 {
 namespace predicates
@@ -186,6 +190,58 @@ inline int
 insphereFilter(const double* a, const double* b, const double* c, const double* d, const double* e)
 {
   return insphereFilterT<double>(a, b, c, d, e);
+}
+
+/**
+ * The insphere filter with a cheaper error bound, for the Delaunay build's
+ * many conflict tests: the permanent is replaced by an upper bound, 24 L X Y Z,
+ * where X, Y, Z are the largest differences in each coordinate and
+ * L = X^2 + Y^2 + Z^2. Every term of the permanent is a product of an xy
+ * pair, a z and a lift, each at most the same product of these maxima, and
+ * rounding is monotone, so the floating-point permanent is at most 24 L X Y Z
+ * up to a few roundings, which the factor (1 + 2^-40) covers. It decides
+ * a little less often than insphereFilter(), never differently.
+ */
+inline int
+insphereFilterMaxBound(
+    const double* a, const double* b, const double* c, const double* d, const double* e)
+{
+  const double aex = a[0] - e[0], bex = b[0] - e[0], cex = c[0] - e[0], dex = d[0] - e[0];
+  const double aey = a[1] - e[1], bey = b[1] - e[1], cey = c[1] - e[1], dey = d[1] - e[1];
+  const double aez = a[2] - e[2], bez = b[2] - e[2], cez = c[2] - e[2], dez = d[2] - e[2];
+
+  const double ab = aex * bey - bex * aey, bc = bex * cey - cex * bey;
+  const double cd = cex * dey - dex * cey, da = dex * aey - aex * dey;
+  const double ac = aex * cey - cex * aey, bd = bex * dey - dex * bey;
+  const double abc = aez * bc - bez * ac + cez * ab;
+  const double bcd = bez * cd - cez * bd + dez * bc;
+  const double cda = cez * da + dez * ac + aez * cd;
+  const double dab = dez * ab + aez * bd + bez * da;
+  const double alift = aex * aex + aey * aey + aez * aez;
+  const double blift = bex * bex + bey * bey + bez * bez;
+  const double clift = cex * cex + cey * cey + cez * cez;
+  const double dlift = dex * dex + dey * dey + dez * dez;
+  const double det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
+
+  auto larger = [](double u, double v) {
+#if defined(__SSE2__)
+    return _mm_cvtsd_f64(_mm_max_sd(_mm_set_sd(u), _mm_set_sd(v))); // no branch
+#else
+    return u > v ? u : v;
+#endif
+  };
+  const double x =
+      larger(larger(std::fabs(aex), std::fabs(bex)), larger(std::fabs(cex), std::fabs(dex)));
+  const double y =
+      larger(larger(std::fabs(aey), std::fabs(bey)), larger(std::fabs(cey), std::fabs(dey)));
+  const double z =
+      larger(larger(std::fabs(aez), std::fabs(bez)), larger(std::fabs(cez), std::fabs(dez)));
+  const double lift = x * x + y * y + z * z;
+  constexpr double kBound = 24.0 * (16.0 + 224.0 * kEps) * kEps * (1.0 + 0x1p-40);
+  const double errbound = kBound * ((x * y * z) * lift);
+  if (det > errbound || -det > errbound)
+    return det > 0.0 ? 1 : -1;
+  return kUndecided;
 }
 
 } // namespace filters

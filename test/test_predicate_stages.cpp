@@ -127,6 +127,55 @@ TEST(PredicateStages, ExtendedInsphereFilterIsExactWhenItDecides)
   EXPECT_GT(decided, 2500);
 }
 
+// The Delaunay build's insphere filter with the bound from the largest
+// differences: right whenever it decides, on nearly co-spherical points and on
+// points rounded to a coarse grid (exact ties are frequent there). It decides
+// less often than insphereFilter() on such input, but nearly always on
+// points in general position.
+TEST(PredicateStages, MaxBoundInsphereFilterIsExactWhenItDecides)
+{
+  using pcl_gamma::predicates::filters::insphereFilter;
+  using pcl_gamma::predicates::filters::insphereFilterMaxBound;
+  using pcl_gamma::predicates::filters::kUndecided;
+  std::mt19937_64 rng(23);
+  int decided = 0, undecided = 0, full_decided = 0;
+  for (int t = 0; t < 6000; ++t) {
+    auto p = nearlyCospherical(rng, t % 2 == 0 ? 0.01 : 1.0);
+    if (t % 3 == 0)
+      for (P3& q : p)
+        for (double& x : q)
+          x = std::round(x * 64.0) / 64.0;
+    const int s =
+        insphereFilterMaxBound(p[0].data(), p[1].data(), p[2].data(), p[3].data(), p[4].data());
+    const int full =
+        insphereFilter(p[0].data(), p[1].data(), p[2].data(), p[3].data(), p[4].data());
+    full_decided += full != kUndecided;
+    if (s == kUndecided) {
+      ++undecided;
+      continue;
+    }
+    ++decided;
+    ASSERT_EQ(s, insphereReference(p[0], p[1], p[2], p[3], p[4])) << "case " << t;
+    if (full != kUndecided) {
+      ASSERT_EQ(s, full) << "case " << t;
+    }
+  }
+  EXPECT_GT(undecided, 300) << "inputs not degenerate enough to test the bound";
+  EXPECT_GT(decided, 1000) << "of " << full_decided << " the full filter decides";
+
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int general_undecided = 0;
+  for (int t = 0; t < 20000; ++t) {
+    P3 p[5];
+    for (P3& q : p)
+      q = {u(rng), u(rng), u(rng)};
+    general_undecided +=
+        insphereFilterMaxBound(p[0].data(), p[1].data(), p[2].data(), p[3].data(), p[4].data()) ==
+        kUndecided;
+  }
+  EXPECT_LT(general_undecided, 20);
+}
+
 // The same for the double-word stage, insphere and orient3d.
 TEST(PredicateStages, DoubleWordFiltersAreExactWhenTheyDecide)
 {
