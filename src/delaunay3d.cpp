@@ -30,6 +30,20 @@ constexpr std::uint32_t kInf = Delaunay3D::kInfinite;
 constexpr std::uint32_t kMark = 0x80000000u;    // in conflict: flag on vertex 0 of a cell
 constexpr std::uint32_t kChecked = 0x80000000u; // tested, not in conflict: on vertex 1
 constexpr std::uint32_t kDead = 0xffffffffu;    // vertex 0 of a freed cell
+// The positions other than i, in increasing order: the vertices of the face
+// opposite vertex i.
+constexpr int kFaceOf[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+// For a new cell whose vertex i is the old boundary face's opposite: its
+// three faces through the new point, each as {k, a, b}: the face opposite
+// k, whose edge on the boundary joins positions a and b.
+struct NewFace
+{
+  std::uint8_t k, a, b;
+};
+constexpr NewFace kNewFaces[4][3] = {{{1, 2, 3}, {2, 3, 1}, {3, 1, 2}},
+                                     {{0, 2, 3}, {2, 3, 0}, {3, 0, 2}},
+                                     {{0, 1, 3}, {1, 3, 0}, {3, 0, 1}},
+                                     {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}}};
 
 } // namespace
 
@@ -124,6 +138,7 @@ private:
       std::uint32_t v[4]; // the new cell: the conflict cell with vertex i := p
       std::uint32_t outer;
       int i;
+      std::uint8_t local[4]; // local index of v[j] (j != i), for the edge matrix
     };
     std::vector<BoundaryFace> boundary;
     struct EdgeSlot
@@ -434,8 +449,11 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
         // field stalls on the load of the whole (store forwarding fails).
         Worker::BoundaryFace& f = w.boundary.emplace_back();
         const std::uint32_t* cv = cell(c);
-        for (int j = 0; j < 4; ++j)
-          f.v[j] = j == i ? p : cv[j] & ~kMark;
+        f.v[0] = cv[0] & ~kMark;
+        f.v[1] = cv[1];
+        f.v[2] = cv[2];
+        f.v[3] = cv[3];
+        f.v[i] = p;
         f.outer = adj;
         f.i = i;
       }
@@ -459,23 +477,26 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
   // sparse set: no clearing between insertions) in a small matrix; cavities
   // with more than kLocal boundary vertices (degenerate input) use a hash.
   std::size_t nverts = 0;
-  for (std::size_t b = 0; b < nb && nverts <= kLocal; ++b)
-    for (int j = 0; j < 4; ++j) {
-      const std::uint32_t v = w.boundary[b].v[j];
-      if (j == w.boundary[b].i)
-        continue;
+  for (std::size_t b = 0; b < nb && nverts <= kLocal; ++b) {
+    Worker::BoundaryFace& f = w.boundary[b];
+    for (int m = 0; m < 3; ++m) {
+      const int j = kFaceOf[f.i][m];
+      const std::uint32_t v = f.v[j];
       const std::size_t key = v == kInf ? w.local.size() - 1 : v;
       // w.local is never cleared, so l may be stale, even >= kLocal: once the
       // count passes kLocal the hash is used and the count no longer matters.
-      const std::uint32_t l = w.local[key];
+      std::uint32_t l = w.local[key];
       if (l >= nverts || l >= kLocal || w.local_vertex[l] != key) {
         if (nverts < kLocal)
           w.local_vertex[nverts] = static_cast<std::uint32_t>(key);
-        w.local[key] = static_cast<std::uint32_t>(nverts++);
+        l = static_cast<std::uint32_t>(nverts++);
+        w.local[key] = l;
       }
+      f.local[j] = static_cast<std::uint8_t>(l); // read only when nverts <= kLocal
     }
+  }
   const bool use_matrix = nverts <= kLocal;
-  if (++w.stamp == 0) { // stamps wrapped: forget every slot
+  if (!use_matrix && ++w.stamp == 0) { // stamps wrapped: forget every slot
     std::fill(w.edges.begin(), w.edges.end(), Worker::EdgeSlot{0, 0, 0});
     w.stamp = 1;
   }
@@ -501,25 +522,17 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
         if (v != kInf)
           vertex_cell_[v] = nc; // in a parallel pass v is in the zone: no other thread writes it
     link(nc, f.i, f.outer >> 2, int(f.outer & 3u));
+    last = nc;
     // Face k of nc (k != i) contains p and the two vertices other than k, i.
-    for (int k = 0; k < 4; ++k) {
-      if (k == f.i)
-        continue;
-      std::uint32_t e[2];
-      int m = 0;
-      for (int j = 0; j < 4; ++j)
-        if (j != k && j != f.i)
-          e[m++] = f.v[j];
+    for (const NewFace& face : kNewFaces[f.i]) {
+      const int k = face.k, a = face.a, c = face.b;
       const std::uint32_t cell_face = (nc << 2) | std::uint32_t(k);
       if (use_matrix) {
-        std::uint32_t la = w.local[e[0] == kInf ? w.local.size() - 1 : e[0]];
-        std::uint32_t lb = w.local[e[1] == kInf ? w.local.size() - 1 : e[1]];
-        if (la > lb)
-          std::swap(la, lb);
+        const std::uint32_t la = f.local[a], lb = f.local[c];
         // Each boundary edge comes exactly twice (the boundary is a closed
         // surface): the first stores its face, the second links and empties
         // the slot, so the matrix is clean again after every insertion.
-        std::uint32_t& slot = w.pairs[la * kLocal + lb];
+        std::uint32_t& slot = w.pairs[std::min(la, lb) * kLocal + std::max(la, lb)];
         if (slot == 0) {
           slot = cell_face + 1;
         }
@@ -530,9 +543,10 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
         }
         continue;
       }
-      if (e[0] > e[1])
-        std::swap(e[0], e[1]);
-      const std::uint64_t key = (std::uint64_t(e[0]) << 32) | e[1];
+      std::uint32_t e0 = f.v[a], e1 = f.v[c];
+      if (e0 > e1)
+        std::swap(e0, e1);
+      const std::uint64_t key = (std::uint64_t(e0) << 32) | e1;
       std::uint64_t h = (key * 0x9e3779b97f4a7c15ull) >> 40;
       for (;; ++h) {
         Worker::EdgeSlot& es = w.edges[h & mask];
@@ -547,7 +561,6 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
         }
       }
     }
-    last = nc;
   }
   // A cavity with many interior edges can have more cells than faces on its
   // boundary (rare, near co-spherical input): free the spare slots.
