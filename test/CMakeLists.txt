@@ -15,6 +15,7 @@ endfunction()
 
 pcl_gamma_add_gtest(test_spatial_sort test_spatial_sort.cpp)
 pcl_gamma_add_gtest(test_quaternary_heap test_quaternary_heap.cpp)
+pcl_gamma_add_gtest(test_flat_array test_flat_array.cpp)
 pcl_gamma_add_gtest(test_xyz_read test_xyz_read.cpp)
 pcl_gamma_add_gtest(test_face_sphere test_face_sphere.cpp)
 pcl_gamma_add_gtest(test_predicates test_predicates.cpp)

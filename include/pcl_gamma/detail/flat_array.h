@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <new>
@@ -189,17 +190,30 @@ private:
     const std::size_t old_map = (old_bytes + kPage - 1) & ~(kPage - 1);
     const std::size_t new_map = (new_bytes + kPage - 1) & ~(kPage - 1);
     if (was_mapped && mapped) {
-      void* p = mremap(old, old_map, new_map, MREMAP_MAYMOVE);
-      if (p == MAP_FAILED)
-        return nullptr;
+      // In place if the addresses after it are free; else to a new place
+      // aligned like the old one, so that its huge pages move whole (moved
+      // to any other address, the kernel splits them into small pages, and
+      // every later pass over the array pays in TLB misses).
+      void* p = mremap(old, old_map, new_map, 0);
+      if (p == MAP_FAILED) {
+        void* to = mapAligned(new_map);
+        if (to == nullptr)
+          return nullptr;
+        // Moved and grown at once, over the reservation: one mapping.
+        p = mremap(old, old_map, new_map, MREMAP_MAYMOVE | MREMAP_FIXED, to);
+        if (p == MAP_FAILED) {
+          munmap(to, new_map);
+          return nullptr;
+        }
+      }
       adviseHugePages(p, new_map);
       return p;
     }
     if (mapped || was_mapped) {
       void* p = nullptr;
       if (mapped) {
-        p = mmap(nullptr, new_map, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-        if (p == MAP_FAILED)
+        p = mapAligned(new_map);
+        if (p == nullptr)
           return nullptr;
         adviseHugePages(p, new_map);
       }
@@ -225,6 +239,29 @@ private:
     }
     return std::realloc(old, new_bytes);
   }
+
+#if defined(__linux__)
+  /** \a bytes (a multiple of the page size) of fresh memory starting at a
+   * multiple of the huge page size (2 MiB on x86-64), so that all of it can
+   * be on huge pages; nullptr when there is no memory. */
+  static void*
+  mapAligned(std::size_t bytes)
+  {
+    constexpr std::size_t kHuge = std::size_t(2) << 20;
+    const std::size_t span = bytes + kHuge;
+    void* r = mmap(nullptr, span, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (r == MAP_FAILED)
+      return nullptr;
+    const std::uintptr_t start = reinterpret_cast<std::uintptr_t>(r);
+    const std::uintptr_t aligned = (start + kHuge - 1) & ~std::uintptr_t(kHuge - 1);
+    if (aligned > start)
+      munmap(r, aligned - start);
+    const std::size_t tail = span - (aligned - start) - bytes;
+    if (tail > 0)
+      munmap(reinterpret_cast<void*>(aligned + bytes), tail);
+    return reinterpret_cast<void*>(aligned);
+  }
+#endif
 
   static void
   adviseHugePages(void* p, std::size_t bytes)
