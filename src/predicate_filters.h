@@ -203,7 +203,7 @@ insphereFilter(const double* a, const double* b, const double* c, const double* 
  * a little less often than insphereFilter(), never differently.
  */
 inline int
-insphereFilterMaxBound(
+insphereFilterMaxBoundScalar(
     const double* a, const double* b, const double* c, const double* d, const double* e)
 {
   const double aex = a[0] - e[0], bex = b[0] - e[0], cex = c[0] - e[0], dex = d[0] - e[0];
@@ -242,6 +242,63 @@ insphereFilterMaxBound(
   if (det > errbound || -det > errbound)
     return det > 0.0 ? 1 : -1;
   return kUndecided;
+}
+
+/** insphereFilterMaxBound() two lanes at a time: each lane does exactly the
+ * scalar version's operations in its order, so the two give the same value
+ * and the same answer (test_predicate_stages checks it). */
+inline int
+insphereFilterMaxBound(
+    const double* a, const double* b, const double* c, const double* d, const double* e)
+{
+#if defined(__SSE2__)
+  // Rows a, b (lanes 0, 1) and c, d, one register per coordinate.
+  const __m128d x0 = _mm_sub_pd(_mm_set_pd(b[0], a[0]), _mm_set1_pd(e[0]));
+  const __m128d x1 = _mm_sub_pd(_mm_set_pd(d[0], c[0]), _mm_set1_pd(e[0]));
+  const __m128d y0 = _mm_sub_pd(_mm_set_pd(b[1], a[1]), _mm_set1_pd(e[1]));
+  const __m128d y1 = _mm_sub_pd(_mm_set_pd(d[1], c[1]), _mm_set1_pd(e[1]));
+  const __m128d z0 = _mm_sub_pd(_mm_set_pd(b[2], a[2]), _mm_set1_pd(e[2]));
+  const __m128d z1 = _mm_sub_pd(_mm_set_pd(d[2], c[2]), _mm_set1_pd(e[2]));
+  auto swap = [](__m128d v) { return _mm_shuffle_pd(v, v, 1); };
+  const __m128d xl = _mm_unpacklo_pd(x0, x1), xh = _mm_unpackhi_pd(x0, x1); // (a, c), (b, d)
+  const __m128d yl = _mm_unpacklo_pd(y0, y1), yh = _mm_unpackhi_pd(y0, y1);
+  // (ab, cd), (bc, da), (ac, bd)
+  const __m128d abcd = _mm_sub_pd(_mm_mul_pd(xl, yh), _mm_mul_pd(xh, yl));
+  const __m128d bcda = _mm_sub_pd(_mm_mul_pd(xh, swap(yl)), _mm_mul_pd(swap(xl), yh));
+  const __m128d acbd = _mm_sub_pd(_mm_mul_pd(x0, y1), _mm_mul_pd(x1, y0));
+  // (abc, bcd) = (aez, bez) (bc, cd) - (bez, cez) (ac, bd) + (cez, dez) (ab, bc)
+  const __m128d t1 = _mm_add_pd(_mm_sub_pd(_mm_mul_pd(z0, _mm_shuffle_pd(bcda, abcd, 2)),
+                                           _mm_mul_pd(_mm_shuffle_pd(z0, z1, 1), acbd)),
+                                _mm_mul_pd(z1, _mm_unpacklo_pd(abcd, bcda)));
+  // (cda, dab) = (cez, dez) (da, ab) + (dez, aez) (ac, bd) + (aez, bez) (cd, da)
+  const __m128d t2 = _mm_add_pd(_mm_add_pd(_mm_mul_pd(z1, _mm_shuffle_pd(bcda, abcd, 1)),
+                                           _mm_mul_pd(_mm_shuffle_pd(z1, z0, 1), acbd)),
+                                _mm_mul_pd(z0, _mm_unpackhi_pd(abcd, bcda)));
+  const __m128d l01 =
+      _mm_add_pd(_mm_add_pd(_mm_mul_pd(x0, x0), _mm_mul_pd(y0, y0)), _mm_mul_pd(z0, z0));
+  const __m128d l23 =
+      _mm_add_pd(_mm_add_pd(_mm_mul_pd(x1, x1), _mm_mul_pd(y1, y1)), _mm_mul_pd(z1, z1));
+  // (dlift abc - clift dab, blift cda - alift bcd), then the sum of the two.
+  const __m128d u = _mm_sub_pd(_mm_mul_pd(_mm_unpackhi_pd(l23, l01), _mm_unpacklo_pd(t1, t2)),
+                               _mm_mul_pd(_mm_unpacklo_pd(l23, l01), _mm_unpackhi_pd(t2, t1)));
+  const double det = _mm_cvtsd_f64(_mm_add_sd(u, swap(u)));
+
+  const __m128d sign = _mm_set1_pd(-0.0);
+  const __m128d mx = _mm_max_pd(_mm_andnot_pd(sign, x0), _mm_andnot_pd(sign, x1));
+  const __m128d my = _mm_max_pd(_mm_andnot_pd(sign, y0), _mm_andnot_pd(sign, y1));
+  const __m128d mz = _mm_max_pd(_mm_andnot_pd(sign, z0), _mm_andnot_pd(sign, z1));
+  const double x = _mm_cvtsd_f64(_mm_max_sd(mx, swap(mx)));
+  const double y = _mm_cvtsd_f64(_mm_max_sd(my, swap(my)));
+  const double z = _mm_cvtsd_f64(_mm_max_sd(mz, swap(mz)));
+  const double lift = x * x + y * y + z * z;
+  constexpr double kBound = 24.0 * (16.0 + 224.0 * kEps) * kEps * (1.0 + 0x1p-40);
+  const double errbound = kBound * ((x * y * z) * lift);
+  if (det > errbound || -det > errbound)
+    return det > 0.0 ? 1 : -1;
+  return kUndecided;
+#else
+  return insphereFilterMaxBoundScalar(a, b, c, d, e);
+#endif
 }
 
 } // namespace filters

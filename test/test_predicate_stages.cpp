@@ -136,6 +136,7 @@ TEST(PredicateStages, MaxBoundInsphereFilterIsExactWhenItDecides)
 {
   using pcl_gamma::predicates::filters::insphereFilter;
   using pcl_gamma::predicates::filters::insphereFilterMaxBound;
+  using pcl_gamma::predicates::filters::insphereFilterMaxBoundScalar;
   using pcl_gamma::predicates::filters::kUndecided;
   std::mt19937_64 rng(23);
   int decided = 0, undecided = 0, full_decided = 0;
@@ -150,6 +151,10 @@ TEST(PredicateStages, MaxBoundInsphereFilterIsExactWhenItDecides)
     const int full =
         insphereFilter(p[0].data(), p[1].data(), p[2].data(), p[3].data(), p[4].data());
     full_decided += full != kUndecided;
+    ASSERT_EQ(s,
+              insphereFilterMaxBoundScalar(
+                  p[0].data(), p[1].data(), p[2].data(), p[3].data(), p[4].data()))
+        << "the two-lane and the scalar version differ, case " << t;
     if (s == kUndecided) {
       ++undecided;
       continue;
@@ -169,9 +174,17 @@ TEST(PredicateStages, MaxBoundInsphereFilterIsExactWhenItDecides)
     P3 p[5];
     for (P3& q : p)
       q = {u(rng), u(rng), u(rng)};
-    general_undecided +=
-        insphereFilterMaxBound(p[0].data(), p[1].data(), p[2].data(), p[3].data(), p[4].data()) ==
-        kUndecided;
+    const int s =
+        insphereFilterMaxBound(p[0].data(), p[1].data(), p[2].data(), p[3].data(), p[4].data());
+    ASSERT_EQ(s,
+              insphereFilterMaxBoundScalar(
+                  p[0].data(), p[1].data(), p[2].data(), p[3].data(), p[4].data()))
+        << "general case " << t;
+    if (s == kUndecided) {
+      ++general_undecided;
+      continue;
+    }
+    ASSERT_EQ(s, insphereReference(p[0], p[1], p[2], p[3], p[4])) << "general case " << t;
   }
   EXPECT_LT(general_undecided, 20);
 }
