@@ -33,10 +33,14 @@ spreadBits3(std::uint32_t v)
 
 } // namespace
 
-std::uint64_t
-hilbertKey3(std::uint32_t x, std::uint32_t y, std::uint32_t z)
+namespace
 {
-  constexpr int kBits = 21;
+
+/** The Hilbert key of a point with kBits-bit coordinates. */
+template <int kBits>
+std::uint64_t
+hilbertKeyOfBits(std::uint32_t x, std::uint32_t y, std::uint32_t z)
+{
   std::uint32_t X[3] = {x, y, z};
   // Skilling's transform from axes to the "transposed" Hilbert index: undo the
   // excess work of the reflections and exchanges from the top bit down...
@@ -62,6 +66,22 @@ hilbertKey3(std::uint32_t x, std::uint32_t y, std::uint32_t z)
     v ^= t;
   // Interleave: bit b of X[0], X[1], X[2] become bits 3b+2, 3b+1, 3b.
   return (spreadBits3(X[0]) << 2) | (spreadBits3(X[1]) << 1) | spreadBits3(X[2]);
+}
+
+} // namespace
+
+std::uint64_t
+hilbertKey3(std::uint32_t x, std::uint32_t y, std::uint32_t z)
+{
+  return hilbertKeyOfBits<21>(x, y, z);
+}
+
+std::uint64_t
+hilbertKey3Top(std::uint32_t x, std::uint32_t y, std::uint32_t z)
+{
+  // Each step of the transform changes only bits below the one it reads, so
+  // the top 11 bits of each coordinate give the top 33 bits of the key.
+  return hilbertKeyOfBits<11>(x >> 10, y >> 10, z >> 10) << 30;
 }
 
 std::uint32_t
@@ -187,7 +207,7 @@ hilbertKeyed(const double* xyz, std::size_t n, unsigned threads = 1)
         const double s = (xyz[3 * i + j] - lo[j]) * scale;
         q[j] = s > 0.0 ? static_cast<std::uint32_t>(std::min(s, 2097151.0)) : 0u;
       }
-      keyed[i] = {hilbertKey3(q[0], q[1], q[2]), static_cast<std::uint32_t>(i)};
+      keyed[i] = {hilbertKey3Top(q[0], q[1], q[2]), static_cast<std::uint32_t>(i)};
     }
   });
   return keyed;

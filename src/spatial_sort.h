@@ -18,6 +18,11 @@ namespace detail
 std::uint64_t
 hilbertKey3(std::uint32_t x, std::uint32_t y, std::uint32_t z);
 
+/** hilbertKey3() with bits 0..29 left zero, in about half the time: the
+ * sorts look only at bits 31 and up. */
+std::uint64_t
+hilbertKey3Top(std::uint32_t x, std::uint32_t y, std::uint32_t z);
+
 /** Key of a point with 16-bit quantised coordinates on the 2D Hilbert curve. */
 std::uint32_t
 hilbertKey2(std::uint32_t x, std::uint32_t y);

@@ -20,6 +20,20 @@ using pcl_gamma::detail::brioHilbertOrder;
 using pcl_gamma::detail::brioHilbertOrder2d;
 using pcl_gamma::detail::hilbertKey2;
 using pcl_gamma::detail::hilbertKey3;
+using pcl_gamma::detail::hilbertKey3Top;
+
+// The sorts' short key is the full key's top bits, exactly (so the orders,
+// and every tetrahedrization, are the same as with the full key).
+TEST(HilbertKey, TopKeyIsTheFullKeysTopBits)
+{
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<std::uint32_t> coordinate(0, (1u << 21) - 1);
+  constexpr std::uint64_t kTop = ~((std::uint64_t(1) << 30) - 1);
+  for (int t = 0; t < 100000; ++t) {
+    const std::uint32_t x = coordinate(rng), y = coordinate(rng), z = coordinate(rng);
+    ASSERT_EQ(hilbertKey3Top(x, y, z), hilbertKey3(x, y, z) & kTop) << x << " " << y << " " << z;
+  }
+}
 
 // Sorting all cells of a 2^k grid (scaled to the top bits of the 21-bit
 // range) by key must visit them as a path of unit steps: that is what makes
