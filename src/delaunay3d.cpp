@@ -33,17 +33,19 @@ constexpr std::uint32_t kDead = 0xffffffffu;    // vertex 0 of a freed cell
 // The positions other than i, in increasing order: the vertices of the face
 // opposite vertex i.
 constexpr int kFaceOf[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
-// For a new cell whose vertex i is the old boundary face's opposite: its
-// three faces through the new point, each as {k, a, b}: the face opposite
-// k, whose edge on the boundary joins positions a and b.
+// For a new cell whose vertex i is the new point: its three faces through
+// the point, each as {k, a, b}: the face opposite k, whose edge on the cavity's
+// boundary goes from position a to b. The edges go round the boundary face in
+// the order that orients it the same way in every cell (1 2 3, 0 3 2, 0 1 3,
+// 0 2 1), so the two new cells on an edge see it in opposite directions.
 struct NewFace
 {
   std::uint8_t k, a, b;
 };
 constexpr NewFace kNewFaces[4][3] = {{{1, 2, 3}, {2, 3, 1}, {3, 1, 2}},
-                                     {{0, 2, 3}, {2, 3, 0}, {3, 0, 2}},
+                                     {{0, 3, 2}, {3, 2, 0}, {2, 0, 3}},
                                      {{0, 1, 3}, {1, 3, 0}, {3, 0, 1}},
-                                     {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}}};
+                                     {{0, 2, 1}, {2, 1, 0}, {1, 0, 2}}};
 
 } // namespace
 
@@ -528,17 +530,17 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
       const int k = face.k, a = face.a, c = face.b;
       const std::uint32_t cell_face = (nc << 2) | std::uint32_t(k);
       if (use_matrix) {
+        // The first of the edge's two cells stores its face under (a, b);
+        // the second, which sees the edge as (b, a), finds it there, links
+        // and empties the slot, so the matrix is clean after every insertion.
         const std::uint32_t la = f.local[a], lb = f.local[c];
-        // Each boundary edge comes exactly twice (the boundary is a closed
-        // surface): the first stores its face, the second links and empties
-        // the slot, so the matrix is clean again after every insertion.
-        std::uint32_t& slot = w.pairs[std::min(la, lb) * kLocal + std::max(la, lb)];
-        if (slot == 0) {
-          slot = cell_face + 1;
+        std::uint32_t& theirs = w.pairs[lb * kLocal + la];
+        if (theirs == 0) {
+          w.pairs[la * kLocal + lb] = cell_face + 1;
         }
         else {
-          const std::uint32_t other = slot - 1;
-          slot = 0;
+          const std::uint32_t other = theirs - 1;
+          theirs = 0;
           link(nc, k, other >> 2, int(other & 3u));
         }
         continue;
