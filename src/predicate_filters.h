@@ -239,7 +239,7 @@ insphereFilterMaxBoundScalar(
   const double lift = x * x + y * y + z * z;
   constexpr double kBound = 24.0 * (16.0 + 224.0 * kEps) * kEps * (1.0 + 0x1p-40);
   const double errbound = kBound * ((x * y * z) * lift);
-  if (det > errbound || -det > errbound)
+  if (std::fabs(det) > errbound) // one branch, taken nearly always
     return det > 0.0 ? 1 : -1;
   return kUndecided;
 }
@@ -293,7 +293,7 @@ insphereFilterMaxBound(
   const double lift = x * x + y * y + z * z;
   constexpr double kBound = 24.0 * (16.0 + 224.0 * kEps) * kEps * (1.0 + 0x1p-40);
   const double errbound = kBound * ((x * y * z) * lift);
-  if (det > errbound || -det > errbound)
+  if (std::fabs(det) > errbound) // one branch, taken nearly always
     return det > 0.0 ? 1 : -1;
   return kUndecided;
 #else
