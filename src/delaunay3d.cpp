@@ -116,7 +116,7 @@ private:
     cell(c)[4 + i] = (n << 2) | std::uint32_t(j);
     cell(n)[4 + j] = (c << 2) | std::uint32_t(i);
   }
-  static constexpr std::size_t kLocal = 32; // cavity vertices the edge matrix holds
+  static constexpr std::size_t kLocal = 64; // cavity vertices the edge matrix holds
   // A pass runs on at least kMinParallel points a thread; at most kMaxPasses
   // a round; a thread looks for a start cell of its own among kStartSearch.
   static constexpr std::size_t kMinParallel = 4096;
