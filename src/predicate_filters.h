@@ -137,48 +137,50 @@ incircleFilter(const double* a, const double* b, const double* c, const double* 
   return incircleFilterT<double>(a, b, c, d);
 }
 
+/** The insphere determinant from the differences (a - e, b - e, c - e,
+ * d - e) in each coordinate, in Shewchuk's order of operations, which the
+ * filters' error bounds are worked out for. */
+template <class F>
+inline F
+insphereDeterminant(const F (&x)[4], const F (&y)[4], const F (&z)[4])
+{
+  const F ab = x[0] * y[1] - x[1] * y[0], bc = x[1] * y[2] - x[2] * y[1];
+  const F cd = x[2] * y[3] - x[3] * y[2], da = x[3] * y[0] - x[0] * y[3];
+  const F ac = x[0] * y[2] - x[2] * y[0], bd = x[1] * y[3] - x[3] * y[1];
+  const F abc = z[0] * bc - z[1] * ac + z[2] * ab;
+  const F bcd = z[1] * cd - z[2] * bd + z[3] * bc;
+  const F cda = z[2] * da + z[3] * ac + z[0] * cd;
+  const F dab = z[3] * ab + z[0] * bd + z[1] * da;
+  F lift[4];
+  for (int i = 0; i < 4; ++i)
+    lift[i] = x[i] * x[i] + y[i] * y[i] + z[i] * z[i];
+  return (lift[3] * abc - lift[2] * dab) + (lift[1] * cda - lift[0] * bcd);
+}
+
 template <class F>
 inline int
 insphereFilterT(const double* a, const double* b, const double* c, const double* d, const double* e)
 {
-  const F aex = F(a[0]) - F(e[0]), bex = F(b[0]) - F(e[0]), cex = F(c[0]) - F(e[0]),
-          dex = F(d[0]) - F(e[0]);
-  const F aey = F(a[1]) - F(e[1]), bey = F(b[1]) - F(e[1]), cey = F(c[1]) - F(e[1]),
-          dey = F(d[1]) - F(e[1]);
-  const F aez = F(a[2]) - F(e[2]), bez = F(b[2]) - F(e[2]), cez = F(c[2]) - F(e[2]),
-          dez = F(d[2]) - F(e[2]);
+  const double* p[4] = {a, b, c, d};
+  F x[4], y[4], z[4];
+  for (int i = 0; i < 4; ++i) {
+    x[i] = F(p[i][0]) - F(e[0]);
+    y[i] = F(p[i][1]) - F(e[1]);
+    z[i] = F(p[i][2]) - F(e[2]);
+  }
+  const F det = insphereDeterminant(x, y, z);
 
-  const F aexbey = aex * bey, bexaey = bex * aey;
-  const F bexcey = bex * cey, cexbey = cex * bey;
-  const F cexdey = cex * dey, dexcey = dex * cey;
-  const F dexaey = dex * aey, aexdey = aex * dey;
-  const F aexcey = aex * cey, cexaey = cex * aey;
-  const F bexdey = bex * dey, dexbey = dex * bey;
-  const F ab = aexbey - bexaey, bc = bexcey - cexbey, cd = cexdey - dexcey;
-  const F da = dexaey - aexdey, ac = aexcey - cexaey, bd = bexdey - dexbey;
-
-  const F abc = aez * bc - bez * ac + cez * ab;
-  const F bcd = bez * cd - cez * bd + dez * bc;
-  const F cda = cez * da + dez * ac + aez * cd;
-  const F dab = dez * ab + aez * bd + bez * da;
-
-  const F alift = aex * aex + aey * aey + aez * aez;
-  const F blift = bex * bex + bey * bey + bez * bez;
-  const F clift = cex * cex + cey * cey + cez * cez;
-  const F dlift = dex * dex + dey * dey + dez * dez;
-
-  const F det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
-
-  const F az = std::fabs(aez), bz = std::fabs(bez), cz = std::fabs(cez), dz = std::fabs(dez);
-  const F pab = std::fabs(aexbey) + std::fabs(bexaey);
-  const F pbc = std::fabs(bexcey) + std::fabs(cexbey);
-  const F pcd = std::fabs(cexdey) + std::fabs(dexcey);
-  const F pda = std::fabs(dexaey) + std::fabs(aexdey);
-  const F pac = std::fabs(aexcey) + std::fabs(cexaey);
-  const F pbd = std::fabs(bexdey) + std::fabs(dexbey);
+  // The permanent: every product of the determinant with its absolute value.
+  auto pair = [&](int i, int j) { return std::fabs(x[i] * y[j]) + std::fabs(x[j] * y[i]); };
+  const F pab = pair(0, 1), pbc = pair(1, 2), pcd = pair(2, 3);
+  const F pda = pair(3, 0), pac = pair(0, 2), pbd = pair(1, 3);
+  const F az = std::fabs(z[0]), bz = std::fabs(z[1]), cz = std::fabs(z[2]), dz = std::fabs(z[3]);
+  F lift[4];
+  for (int i = 0; i < 4; ++i)
+    lift[i] = x[i] * x[i] + y[i] * y[i] + z[i] * z[i];
   const F permanent =
-      (pcd * bz + pbd * cz + pbc * dz) * alift + (pda * cz + pac * dz + pcd * az) * blift +
-      (pab * dz + pbd * az + pda * bz) * clift + (pbc * az + pac * bz + pab * cz) * dlift;
+      (pcd * bz + pbd * cz + pbc * dz) * lift[0] + (pda * cz + pac * dz + pcd * az) * lift[1] +
+      (pab * dz + pbd * az + pda * bz) * lift[2] + (pbc * az + pac * bz + pab * cz) * lift[3];
   const F errbound = filterBound<F>(kInsphereBoundBase) * permanent;
   if (det > errbound || -det > errbound)
     return det > F(0) ? 1 : -1;
@@ -202,43 +204,29 @@ insphereFilter(const double* a, const double* b, const double* c, const double* 
  * up to a few roundings, which the factor (1 + 2^-40) covers. It decides
  * a little less often than insphereFilter(), never differently.
  */
+inline constexpr double kInsphereMaxBound = 24.0 * (16.0 + 224.0 * kEps) * kEps * (1.0 + 0x1p-40);
+
 inline int
 insphereFilterMaxBoundScalar(
     const double* a, const double* b, const double* c, const double* d, const double* e)
 {
-  const double aex = a[0] - e[0], bex = b[0] - e[0], cex = c[0] - e[0], dex = d[0] - e[0];
-  const double aey = a[1] - e[1], bey = b[1] - e[1], cey = c[1] - e[1], dey = d[1] - e[1];
-  const double aez = a[2] - e[2], bez = b[2] - e[2], cez = c[2] - e[2], dez = d[2] - e[2];
-
-  const double ab = aex * bey - bex * aey, bc = bex * cey - cex * bey;
-  const double cd = cex * dey - dex * cey, da = dex * aey - aex * dey;
-  const double ac = aex * cey - cex * aey, bd = bex * dey - dex * bey;
-  const double abc = aez * bc - bez * ac + cez * ab;
-  const double bcd = bez * cd - cez * bd + dez * bc;
-  const double cda = cez * da + dez * ac + aez * cd;
-  const double dab = dez * ab + aez * bd + bez * da;
-  const double alift = aex * aex + aey * aey + aez * aez;
-  const double blift = bex * bex + bey * bey + bez * bez;
-  const double clift = cex * cex + cey * cey + cez * cez;
-  const double dlift = dex * dex + dey * dey + dez * dez;
-  const double det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
-
-  auto larger = [](double u, double v) {
-#if defined(__SSE2__)
-    return _mm_cvtsd_f64(_mm_max_sd(_mm_set_sd(u), _mm_set_sd(v))); // no branch
-#else
-    return u > v ? u : v;
-#endif
+  const double* p[4] = {a, b, c, d};
+  double x[4], y[4], z[4];
+  for (int i = 0; i < 4; ++i) {
+    x[i] = p[i][0] - e[0];
+    y[i] = p[i][1] - e[1];
+    z[i] = p[i][2] - e[2];
+  }
+  const double det = insphereDeterminant(x, y, z);
+  auto largest = [](const double(&v)[4]) {
+    double m = 0.0;
+    for (const double u : v)
+      m = std::fabs(u) > m ? std::fabs(u) : m;
+    return m;
   };
-  const double x =
-      larger(larger(std::fabs(aex), std::fabs(bex)), larger(std::fabs(cex), std::fabs(dex)));
-  const double y =
-      larger(larger(std::fabs(aey), std::fabs(bey)), larger(std::fabs(cey), std::fabs(dey)));
-  const double z =
-      larger(larger(std::fabs(aez), std::fabs(bez)), larger(std::fabs(cez), std::fabs(dez)));
-  const double lift = x * x + y * y + z * z;
-  constexpr double kBound = 24.0 * (16.0 + 224.0 * kEps) * kEps * (1.0 + 0x1p-40);
-  const double errbound = kBound * ((x * y * z) * lift);
+  const double mx = largest(x), my = largest(y), mz = largest(z);
+  const double lift = mx * mx + my * my + mz * mz;
+  const double errbound = kInsphereMaxBound * ((mx * my * mz) * lift);
   if (std::fabs(det) > errbound) // one branch, taken nearly always
     return det > 0.0 ? 1 : -1;
   return kUndecided;
@@ -291,8 +279,7 @@ insphereFilterMaxBound(
   const double y = _mm_cvtsd_f64(_mm_max_sd(my, swap(my)));
   const double z = _mm_cvtsd_f64(_mm_max_sd(mz, swap(mz)));
   const double lift = x * x + y * y + z * z;
-  constexpr double kBound = 24.0 * (16.0 + 224.0 * kEps) * kEps * (1.0 + 0x1p-40);
-  const double errbound = kBound * ((x * y * z) * lift);
+  const double errbound = kInsphereMaxBound * ((x * y * z) * lift);
   if (std::fabs(det) > errbound) // one branch, taken nearly always
     return det > 0.0 ? 1 : -1;
   return kUndecided;
