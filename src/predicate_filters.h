@@ -202,7 +202,8 @@ insphereFilter(const double* a, const double* b, const double* c, const double* 
  * pair, a z and a lift, each at most the same product of these maxima, and
  * rounding is monotone, so the floating-point permanent is at most 24 L X Y Z
  * up to a few roundings, which the factor (1 + 2^-40) covers. It decides
- * a little less often than insphereFilter(), never differently.
+ * less often than insphereFilter() on near-degenerate input, never
+ * differently.
  */
 inline constexpr double kInsphereMaxBound = 24.0 * (16.0 + 224.0 * kEps) * kEps * (1.0 + 0x1p-40);
 
