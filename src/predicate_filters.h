@@ -170,7 +170,8 @@ insphereFilterT(const double* a, const double* b, const double* c, const double*
   }
   const F det = insphereDeterminant(x, y, z);
 
-  // The permanent: every product of the determinant with its absolute value.
+  // The permanent: the determinant's expansion with each product replaced by
+  // its absolute value.
   auto pair = [&](int i, int j) { return std::fabs(x[i] * y[j]) + std::fabs(x[j] * y[i]); };
   const F pab = pair(0, 1), pbc = pair(1, 2), pcd = pair(2, 3);
   const F pda = pair(3, 0), pac = pair(0, 2), pbd = pair(1, 3);
@@ -194,6 +195,10 @@ insphereFilter(const double* a, const double* b, const double* c, const double* 
   return insphereFilterT<double>(a, b, c, d, e);
 }
 
+// The max-bound filter's constant: 24 times insphere's (16 + 224u)u, with
+// room for the roundings of the bound itself (see insphereFilterMaxBound).
+inline constexpr double kInsphereMaxBound = 24.0 * (16.0 + 224.0 * kEps) * kEps * (1.0 + 0x1p-40);
+
 /**
  * The insphere filter with a cheaper error bound, for the Delaunay build's
  * many conflict tests: the permanent is replaced by an upper bound, 24 L X Y Z,
@@ -205,8 +210,6 @@ insphereFilter(const double* a, const double* b, const double* c, const double* 
  * less often than insphereFilter() on near-degenerate input, never
  * differently.
  */
-inline constexpr double kInsphereMaxBound = 24.0 * (16.0 + 224.0 * kEps) * kEps * (1.0 + 0x1p-40);
-
 inline int
 insphereFilterMaxBoundScalar(
     const double* a, const double* b, const double* c, const double* d, const double* e)
