@@ -533,16 +533,19 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
         // The first of the edge's two cells stores its face under (a, b);
         // the second, which sees the edge as (b, a), finds it there, links
         // and empties the slot, so the matrix is clean after every insertion.
+        // Without branches: which cell comes first is a coin toss, and a
+        // mispredicted branch cost more than the stores. The first cell's
+        // writes land on its own slot, which the second cell overwrites.
         const std::uint32_t la = f.local[a], lb = f.local[c];
         std::uint32_t& theirs = w.pairs[lb * kLocal + la];
-        if (theirs == 0) {
-          w.pairs[la * kLocal + lb] = cell_face + 1;
-        }
-        else {
-          const std::uint32_t other = theirs - 1;
-          theirs = 0;
-          link(nc, k, other >> 2, int(other & 3u));
-        }
+        const std::uint32_t other = theirs - 1; // ~0 when the slot is empty
+        const std::size_t second = std::size_t(0) - std::size_t(theirs != 0);
+        theirs = 0;
+        w.pairs[la * kLocal + lb] = (cell_face + 1) & ~std::uint32_t(second);
+        const std::size_t own = 8 * std::size_t(nc) + 4 + std::size_t(k);
+        const std::size_t back = 8 * std::size_t(other >> 2) + 4 + (other & 3u);
+        cells_[own] = other;
+        cells_[own ^ ((own ^ back) & second)] = cell_face;
         continue;
       }
       std::uint32_t e0 = f.v[a], e1 = f.v[c];
