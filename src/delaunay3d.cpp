@@ -9,6 +9,7 @@
 
 #include "delaunay3d_conflict.h"
 #include "parallel.h"
+#include "scratch_list.h"
 #include "spatial_sort.h"
 
 #include <pcl_gamma/delaunay3d.h>
@@ -134,7 +135,7 @@ private:
     std::size_t block_next = 0, block_end = 0; // fresh cells of its own
     Delaunay3D::BuildStats stats;
     // Scratch of one insertion.
-    std::vector<std::uint32_t> conflicts, stack, checked;
+    detail::ScratchList<std::uint32_t> conflicts, stack, checked;
     struct BoundaryFace
     {
       std::uint32_t v[4]; // the new cell: the conflict cell with vertex i := p
@@ -142,7 +143,7 @@ private:
       int i;
       std::uint8_t local[4]; // local index of v[j] (j != i), for the edge matrix
     };
-    std::vector<BoundaryFace> boundary;
+    detail::ScratchList<BoundaryFace> boundary;
     struct EdgeSlot
     {
       std::uint64_t key;
@@ -418,47 +419,53 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
   w.boundary.clear();
   w.stack.clear();
   cell(located)[0] |= kMark;
-  w.conflicts.push_back(located);
-  w.stack.push_back(located);
+  w.conflicts.push(located);
+  w.stack.push(located);
   while (!w.stack.empty()) {
-    const std::uint32_t c = w.stack.back();
-    w.stack.pop_back();
+    const std::uint32_t c = w.stack.pop();
     // The neighbours are likely cache misses: start all four loads at once.
     for (int i = 0; i < 4; ++i)
       __builtin_prefetch(cell(cell(c)[4 + i] >> 2));
+    w.conflicts.room(4);
+    w.stack.room(4);
+    w.checked.room(4);
+    w.boundary.room(4);
     for (int i = 0; i < 4; ++i) {
       const std::uint32_t adj = cell(c)[4 + i];
       const std::uint32_t n = adj >> 2;
       std::uint32_t* nv = cell(n);
       if (nv[0] & kMark)
         continue;
-      if (!(nv[1] & kChecked)) {
-        if (conflict_.inConflict(nv, p)) {
-          if (kParallel && !owns(w, nv)) {
-            abandon(w); // the cavity leaves the zone: insert p later
-            return false;
-          }
-          nv[0] |= kMark;
-          w.conflicts.push_back(n);
-          w.stack.push_back(n);
-          continue;
-        }
-        nv[1] |= kChecked; // not in conflict: do not test it again via another face
-        w.checked.push_back(n);
+      // A cell already tested (through another face) is not in conflict.
+      const bool fresh = !(nv[1] & kChecked);
+      const bool conflict = fresh && conflict_.inConflict(nv, p);
+      if (kParallel && conflict && !owns(w, nv)) {
+        abandon(w); // the cavity leaves the zone: insert p later
+        return false;
       }
-      {
-        // Written in place: a copy of a face built on the stack field by
-        // field stalls on the load of the whole (store forwarding fails).
-        Worker::BoundaryFace& f = w.boundary.emplace_back();
-        const std::uint32_t* cv = cell(c);
-        f.v[0] = cv[0] & ~kMark;
-        f.v[1] = cv[1];
-        f.v[2] = cv[2];
-        f.v[3] = cv[3];
-        f.v[i] = p;
-        f.outer = adj;
-        f.i = i;
-      }
+      // Both outcomes are written and one is kept: the test's answer is a
+      // coin toss, and a mispredicted branch cost more than the stores (the
+      // filter gives its sign as data, see inConflict()).
+      nv[0] |= kMark * std::uint32_t(conflict);
+      nv[1] |= kChecked * std::uint32_t(!conflict);
+      w.conflicts.next() = n;
+      w.conflicts.keep(conflict);
+      w.stack.next() = n;
+      w.stack.keep(conflict);
+      w.checked.next() = n;
+      w.checked.keep(fresh && !conflict);
+      // Written in place: a copy of a face built on the stack field by
+      // field stalls on the load of the whole (store forwarding fails).
+      Worker::BoundaryFace& f = w.boundary.next();
+      const std::uint32_t* cv = cell(c);
+      f.v[0] = cv[0] & ~kMark;
+      f.v[1] = cv[1];
+      f.v[2] = cv[2];
+      f.v[3] = cv[3];
+      f.v[i] = p;
+      f.outer = adj;
+      f.i = i;
+      w.boundary.keep(!conflict);
     }
   }
 
@@ -805,12 +812,13 @@ DelaunayBuilder::mergeDuplicate(std::uint32_t p, std::uint32_t located, int j)
     vertex_cell_[p] = located;
   Worker& w = workers_[0];
   relabeled_[order_[v]] = order_[p];
-  w.stack.assign(1, located);
-  w.conflicts.assign(1, located);
+  w.stack.clear();
+  w.conflicts.clear();
+  w.stack.push(located);
+  w.conflicts.push(located);
   cell(located)[0] |= kMark;
   while (!w.stack.empty()) {
-    std::uint32_t* cv = cell(w.stack.back());
-    w.stack.pop_back();
+    std::uint32_t* cv = cell(w.stack.pop());
     for (int i = 0; i < 4; ++i)
       if ((cv[i] & ~kMark) == v)
         cv[i] = (cv[i] & kMark) | p;
@@ -821,8 +829,8 @@ DelaunayBuilder::mergeDuplicate(std::uint32_t p, std::uint32_t located, int j)
       if (cell(n)[0] & kMark)
         continue;
       cell(n)[0] |= kMark;
-      w.conflicts.push_back(n);
-      w.stack.push_back(n);
+      w.conflicts.push(n);
+      w.stack.push(n);
     }
   }
   for (const std::uint32_t c : w.conflicts)

@@ -14,6 +14,7 @@
 #include <pcl_gamma/delaunay3d.h>
 #include <pcl_gamma/predicates.h>
 
+#include <cmath>
 #include <cstdint>
 
 namespace pcl_gamma
@@ -64,11 +65,23 @@ public:
     // inlined into the cavity search, the rest out of line.
     const double *pa = point(a), *pb = point(b), *pc = point(v[2]), *pd = point(v[3]);
     const double* q = point(p);
+#if defined(__SSE2__)
+    if (moderate_) {
+      double errbound;
+      const double det =
+          predicates::filters::insphereMaxBoundDeterminant(pa, pb, pc, pd, q, errbound);
+      // Shewchuk's sign is the opposite of ours. The answer is read from the
+      // sign bit, as data: the cavity search keeps it without a branch.
+      if (std::fabs(det) > errbound)
+        return std::signbit(det);
+    }
+#else
     if (moderate_) {
       const int s = predicates::filters::insphereFilterMaxBound(pa, pb, pc, pd, q);
       if (s != predicates::filters::kUndecided)
         return s < 0; // Shewchuk's sign is the opposite of ours
     }
+#endif
     return inSphereSlow(pa, pb, pc, pd, q);
   }
 

@@ -236,6 +236,17 @@ insphereFilterMaxBoundScalar(
   return kUndecided;
 }
 
+/** insphereFilterMaxBound()'s determinant and error bound: the sign of the
+ * determinant is certain when its magnitude exceeds \a errbound. For callers
+ * that use the sign as data rather than branch on it. */
+inline double
+insphereMaxBoundDeterminant(const double* a,
+                            const double* b,
+                            const double* c,
+                            const double* d,
+                            const double* e,
+                            double& errbound);
+
 /** insphereFilterMaxBound() two lanes at a time: each lane does exactly the
  * scalar version's operations in its order, so the two give the same value
  * and the same answer (test_predicate_stages checks it). */
@@ -244,6 +255,25 @@ insphereFilterMaxBound(
     const double* a, const double* b, const double* c, const double* d, const double* e)
 {
 #if defined(__SSE2__)
+  double errbound;
+  const double det = insphereMaxBoundDeterminant(a, b, c, d, e, errbound);
+  if (std::fabs(det) > errbound) // one branch, taken nearly always
+    return det > 0.0 ? 1 : -1;
+  return kUndecided;
+#else
+  return insphereFilterMaxBoundScalar(a, b, c, d, e);
+#endif
+}
+
+#if defined(__SSE2__)
+inline double
+insphereMaxBoundDeterminant(const double* a,
+                            const double* b,
+                            const double* c,
+                            const double* d,
+                            const double* e,
+                            double& errbound)
+{
   // Rows a, b (lanes 0, 1) and c, d, one register per coordinate.
   const __m128d x0 = _mm_sub_pd(_mm_set_pd(b[0], a[0]), _mm_set1_pd(e[0]));
   const __m128d x1 = _mm_sub_pd(_mm_set_pd(d[0], c[0]), _mm_set1_pd(e[0]));
@@ -283,14 +313,10 @@ insphereFilterMaxBound(
   const double y = _mm_cvtsd_f64(_mm_max_sd(my, swap(my)));
   const double z = _mm_cvtsd_f64(_mm_max_sd(mz, swap(mz)));
   const double lift = x * x + y * y + z * z;
-  const double errbound = kInsphereMaxBound * ((x * y * z) * lift);
-  if (std::fabs(det) > errbound) // one branch, taken nearly always
-    return det > 0.0 ? 1 : -1;
-  return kUndecided;
-#else
-  return insphereFilterMaxBoundScalar(a, b, c, d, e);
-#endif
+  errbound = kInsphereMaxBound * ((x * y * z) * lift);
+  return det;
 }
+#endif
 
 } // namespace filters
 } // namespace predicates
