@@ -151,8 +151,10 @@ private:
       std::uint32_t stamp;
     };
     std::vector<EdgeSlot> edges;
-    std::vector<std::uint32_t> local;   // point (or N for kInf) -> local index
-    std::uint32_t local_vertex[kLocal]; // local index -> point
+    // point (or N for kInf) -> the stamp of the insertion that numbered it
+    // (high half) and its local index (low half)
+    std::vector<std::uint64_t> local;
+    std::uint32_t local_stamp = 0; // counts insertions, from 1
     std::vector<std::uint32_t> pairs = std::vector<std::uint32_t>(kLocal * kLocal, 0); // face + 1
     std::uint32_t stamp = 0;
     std::vector<std::uint32_t> failed; // points a parallel pass left for later
@@ -486,21 +488,20 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
   // sparse set: no clearing between insertions) in a small matrix; cavities
   // with more than kLocal boundary vertices (degenerate input) use a hash.
   std::size_t nverts = 0;
+  ++w.local_stamp; // once per inserted point at most: below 2^32, never wraps
   for (std::size_t b = 0; b < nb && nverts <= kLocal; ++b) {
     Worker::BoundaryFace& f = w.boundary[b];
     for (int m = 0; m < 3; ++m) {
       const int j = kFaceOf[f.i][m];
       const std::uint32_t v = f.v[j];
       const std::size_t key = v == kInf ? w.local.size() - 1 : v;
-      // w.local is never cleared, so l may be stale, even >= kLocal: once the
-      // count passes kLocal the hash is used and the count no longer matters.
-      std::uint32_t l = w.local[key];
-      if (l >= nverts || l >= kLocal || w.local_vertex[l] != key) {
-        if (nverts < kLocal)
-          w.local_vertex[nverts] = static_cast<std::uint32_t>(key);
-        l = static_cast<std::uint32_t>(nverts++);
-        w.local[key] = l;
-      }
+      // Entries of earlier insertions carry an older stamp. A vertex is new
+      // about one time in five: chosen without a branch, which was mispredicted.
+      const std::uint64_t entry = w.local[key];
+      const bool known = (entry >> 32) == w.local_stamp;
+      const std::uint32_t l = known ? std::uint32_t(entry) : std::uint32_t(nverts);
+      nverts += !known;
+      w.local[key] = (std::uint64_t(w.local_stamp) << 32) | l;
       f.local[j] = static_cast<std::uint8_t>(l); // read only when nverts <= kLocal
     }
   }
