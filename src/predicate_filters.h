@@ -236,36 +236,13 @@ insphereFilterMaxBoundScalar(
   return kUndecided;
 }
 
-/** insphereFilterMaxBound()'s determinant and error bound: the sign of the
- * determinant is certain when its magnitude exceeds \a errbound. For callers
- * that use the sign as data rather than branch on it. */
-inline double
-insphereMaxBoundDeterminant(const double* a,
-                            const double* b,
-                            const double* c,
-                            const double* d,
-                            const double* e,
-                            double& errbound);
-
-/** insphereFilterMaxBound() two lanes at a time: each lane does exactly the
- * scalar version's operations in its order, so the two give the same value
- * and the same answer (test_predicate_stages checks it). */
-inline int
-insphereFilterMaxBound(
-    const double* a, const double* b, const double* c, const double* d, const double* e)
-{
 #if defined(__SSE2__)
-  double errbound;
-  const double det = insphereMaxBoundDeterminant(a, b, c, d, e, errbound);
-  if (std::fabs(det) > errbound) // one branch, taken nearly always
-    return det > 0.0 ? 1 : -1;
-  return kUndecided;
-#else
-  return insphereFilterMaxBoundScalar(a, b, c, d, e);
-#endif
-}
-
-#if defined(__SSE2__)
+/** insphereFilterMaxBoundScalar()'s determinant and error bound, two lanes at
+ * a time: each lane does exactly the scalar version's operations in its
+ * order, so the two give the same value and the same answer
+ * (test_predicate_stages checks it). The sign of the determinant is certain
+ * when its magnitude exceeds \a errbound; callers may take it as data
+ * rather than branch on it. */
 inline double
 insphereMaxBoundDeterminant(const double* a,
                             const double* b,
@@ -317,6 +294,23 @@ insphereMaxBoundDeterminant(const double* a,
   return det;
 }
 #endif
+
+/** insphereFilterMaxBoundScalar()'s answer, from insphereMaxBoundDeterminant()
+ * where there is SSE2. */
+inline int
+insphereFilterMaxBound(
+    const double* a, const double* b, const double* c, const double* d, const double* e)
+{
+#if defined(__SSE2__)
+  double errbound;
+  const double det = insphereMaxBoundDeterminant(a, b, c, d, e, errbound);
+  if (std::fabs(det) > errbound) // one branch, taken nearly always
+    return det > 0.0 ? 1 : -1;
+  return kUndecided;
+#else
+  return insphereFilterMaxBoundScalar(a, b, c, d, e);
+#endif
+}
 
 } // namespace filters
 } // namespace predicates
