@@ -65,7 +65,6 @@ public:
     // inlined into the cavity search, the rest out of line.
     const double *pa = point(a), *pb = point(b), *pc = point(v[2]), *pd = point(v[3]);
     const double* q = point(p);
-#if defined(__SSE2__)
     if (moderate_) {
       double errbound;
       const double det =
@@ -75,13 +74,6 @@ public:
       if (std::fabs(det) > errbound)
         return std::signbit(det);
     }
-#else
-    if (moderate_) {
-      const int s = predicates::filters::insphereFilterMaxBound(pa, pb, pc, pd, q);
-      if (s != predicates::filters::kUndecided)
-        return s < 0; // Shewchuk's sign is the opposite of ours
-    }
-#endif
     return inSphereSlow(pa, pb, pc, pd, q);
   }
 

@@ -137,12 +137,21 @@ incircleFilter(const double* a, const double* b, const double* c, const double* 
   return incircleFilterT<double>(a, b, c, d);
 }
 
+/** The lifts x^2 + y^2 + z^2 of the four differences. */
+template <class F>
+inline void
+insphereLifts(const F (&x)[4], const F (&y)[4], const F (&z)[4], F (&lift)[4])
+{
+  for (int i = 0; i < 4; ++i)
+    lift[i] = x[i] * x[i] + y[i] * y[i] + z[i] * z[i];
+}
+
 /** The insphere determinant from the differences (a - e, b - e, c - e,
- * d - e) in each coordinate, in Shewchuk's order of operations, which the
- * filters' error bounds are worked out for. */
+ * d - e) in each coordinate and their lifts, in Shewchuk's order of
+ * operations, which the filters' error bounds are worked out for. */
 template <class F>
 inline F
-insphereDeterminant(const F (&x)[4], const F (&y)[4], const F (&z)[4])
+insphereDeterminant(const F (&x)[4], const F (&y)[4], const F (&z)[4], const F (&lift)[4])
 {
   const F ab = x[0] * y[1] - x[1] * y[0], bc = x[1] * y[2] - x[2] * y[1];
   const F cd = x[2] * y[3] - x[3] * y[2], da = x[3] * y[0] - x[0] * y[3];
@@ -151,9 +160,6 @@ insphereDeterminant(const F (&x)[4], const F (&y)[4], const F (&z)[4])
   const F bcd = z[1] * cd - z[2] * bd + z[3] * bc;
   const F cda = z[2] * da + z[3] * ac + z[0] * cd;
   const F dab = z[3] * ab + z[0] * bd + z[1] * da;
-  F lift[4];
-  for (int i = 0; i < 4; ++i)
-    lift[i] = x[i] * x[i] + y[i] * y[i] + z[i] * z[i];
   return (lift[3] * abc - lift[2] * dab) + (lift[1] * cda - lift[0] * bcd);
 }
 
@@ -168,7 +174,9 @@ insphereFilterT(const double* a, const double* b, const double* c, const double*
     y[i] = F(p[i][1]) - F(e[1]);
     z[i] = F(p[i][2]) - F(e[2]);
   }
-  const F det = insphereDeterminant(x, y, z);
+  F lift[4];
+  insphereLifts(x, y, z, lift);
+  const F det = insphereDeterminant(x, y, z, lift);
 
   // The permanent: the determinant's expansion with each product replaced by
   // its absolute value.
@@ -176,9 +184,6 @@ insphereFilterT(const double* a, const double* b, const double* c, const double*
   const F pab = pair(0, 1), pbc = pair(1, 2), pcd = pair(2, 3);
   const F pda = pair(3, 0), pac = pair(0, 2), pbd = pair(1, 3);
   const F az = std::fabs(z[0]), bz = std::fabs(z[1]), cz = std::fabs(z[2]), dz = std::fabs(z[3]);
-  F lift[4];
-  for (int i = 0; i < 4; ++i)
-    lift[i] = x[i] * x[i] + y[i] * y[i] + z[i] * z[i];
   const F permanent =
       (pcd * bz + pbd * cz + pbc * dz) * lift[0] + (pda * cz + pac * dz + pcd * az) * lift[1] +
       (pab * dz + pbd * az + pda * bz) * lift[2] + (pbc * az + pac * bz + pab * cz) * lift[3];
@@ -196,23 +201,35 @@ insphereFilter(const double* a, const double* b, const double* c, const double* 
 }
 
 // The max-bound filter's constant: 24 times insphere's (16 + 224u)u, with
-// room for the roundings of the bound itself (see insphereFilterMaxBound).
+// room for the roundings of the bound itself (see insphereMaxBoundDeterminantScalar).
 inline constexpr double kInsphereMaxBound = 24.0 * (16.0 + 224.0 * kEps) * kEps * (1.0 + 0x1p-40);
 
+/** The max-bound filters' answer from a determinant and its error bound. */
+inline int
+maxBoundSign(double det, double errbound)
+{
+  if (std::fabs(det) > errbound) // one branch, taken nearly always
+    return det > 0.0 ? 1 : -1;
+  return kUndecided;
+}
+
 /**
- * The insphere filter with a cheaper error bound, for the Delaunay build's
+ * The insphere determinant with a cheaper error bound, for the Delaunay build's
  * many conflict tests: the permanent is replaced by an upper bound, 24 L X Y Z,
  * where X, Y, Z are the largest differences in each coordinate and
  * L = X^2 + Y^2 + Z^2. Every term of the permanent is a product of an xy
  * pair, a z and a lift, each at most the same product of these maxima, and
  * rounding is monotone, so the floating-point permanent is at most 24 L X Y Z
- * up to a few roundings, which the factor (1 + 2^-40) covers. It decides
- * less often than insphereFilter() on near-degenerate input, never
- * differently.
+ * up to a few roundings, which the factor (1 + 2^-40) covers. The sign of
+ * the determinant is certain when its magnitude exceeds \a errbound.
  */
-inline int
-insphereFilterMaxBoundScalar(
-    const double* a, const double* b, const double* c, const double* d, const double* e)
+inline double
+insphereMaxBoundDeterminantScalar(const double* a,
+                                  const double* b,
+                                  const double* c,
+                                  const double* d,
+                                  const double* e,
+                                  double& errbound)
 {
   const double* p[4] = {a, b, c, d};
   double x[4], y[4], z[4];
@@ -221,7 +238,9 @@ insphereFilterMaxBoundScalar(
     y[i] = p[i][1] - e[1];
     z[i] = p[i][2] - e[2];
   }
-  const double det = insphereDeterminant(x, y, z);
+  double lifts[4];
+  insphereLifts(x, y, z, lifts);
+  const double det = insphereDeterminant(x, y, z, lifts);
   auto largest = [](const double(&v)[4]) {
     double m = 0.0;
     for (const double u : v)
@@ -230,19 +249,25 @@ insphereFilterMaxBoundScalar(
   };
   const double mx = largest(x), my = largest(y), mz = largest(z);
   const double lift = mx * mx + my * my + mz * mz;
-  const double errbound = kInsphereMaxBound * ((mx * my * mz) * lift);
-  if (std::fabs(det) > errbound) // one branch, taken nearly always
-    return det > 0.0 ? 1 : -1;
-  return kUndecided;
+  errbound = kInsphereMaxBound * ((mx * my * mz) * lift);
+  return det;
 }
 
-#if defined(__SSE2__)
-/** insphereFilterMaxBoundScalar()'s determinant and error bound, two lanes at
- * a time: each lane does exactly the scalar version's operations in its
- * order, so the two give the same value and the same answer
- * (test_predicate_stages checks it). The sign of the determinant is certain
- * when its magnitude exceeds \a errbound; callers may take it as data
- * rather than branch on it. */
+/** The insphere filter with the max bound: it decides less often than
+ * insphereFilter() on near-degenerate input, never differently. */
+inline int
+insphereFilterMaxBoundScalar(
+    const double* a, const double* b, const double* c, const double* d, const double* e)
+{
+  double errbound;
+  const double det = insphereMaxBoundDeterminantScalar(a, b, c, d, e, errbound);
+  return maxBoundSign(det, errbound);
+}
+
+/** insphereMaxBoundDeterminantScalar() two lanes at a time where there is
+ * SSE2: each lane does exactly the scalar version's operations in its order,
+ * so the two give the same value (test_predicate_stages checks it). Callers
+ * may take the sign as data rather than branch on it. */
 inline double
 insphereMaxBoundDeterminant(const double* a,
                             const double* b,
@@ -251,6 +276,7 @@ insphereMaxBoundDeterminant(const double* a,
                             const double* e,
                             double& errbound)
 {
+#if defined(__SSE2__)
   // Rows a, b (lanes 0, 1) and c, d, one register per coordinate.
   const __m128d x0 = _mm_sub_pd(_mm_set_pd(b[0], a[0]), _mm_set1_pd(e[0]));
   const __m128d x1 = _mm_sub_pd(_mm_set_pd(d[0], c[0]), _mm_set1_pd(e[0]));
@@ -292,24 +318,19 @@ insphereMaxBoundDeterminant(const double* a,
   const double lift = x * x + y * y + z * z;
   errbound = kInsphereMaxBound * ((x * y * z) * lift);
   return det;
-}
+#else
+  return insphereMaxBoundDeterminantScalar(a, b, c, d, e, errbound);
 #endif
+}
 
-/** insphereFilterMaxBoundScalar()'s answer, from insphereMaxBoundDeterminant()
- * where there is SSE2. */
+/** insphereFilterMaxBoundScalar()'s answer, two lanes at a time. */
 inline int
 insphereFilterMaxBound(
     const double* a, const double* b, const double* c, const double* d, const double* e)
 {
-#if defined(__SSE2__)
   double errbound;
   const double det = insphereMaxBoundDeterminant(a, b, c, d, e, errbound);
-  if (std::fabs(det) > errbound) // one branch, taken nearly always
-    return det > 0.0 ? 1 : -1;
-  return kUndecided;
-#else
-  return insphereFilterMaxBoundScalar(a, b, c, d, e);
-#endif
+  return maxBoundSign(det, errbound);
 }
 
 } // namespace filters
