@@ -135,7 +135,7 @@ private:
     std::size_t block_next = 0, block_end = 0; // fresh cells of its own
     Delaunay3D::BuildStats stats;
     // Scratch of one insertion.
-    detail::ScratchList<std::uint32_t> conflicts, stack, checked;
+    detail::ScratchList<std::uint32_t> conflicts, checked;
     struct BoundaryFace
     {
       std::uint32_t v[4]; // the new cell: the conflict cell with vertex i := p
@@ -419,17 +419,12 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
   //    It is connected and contains the located cell.
   w.conflicts.clear();
   w.boundary.clear();
-  w.stack.clear();
   cell(located)[0] |= kMark;
   w.conflicts.push(located);
-  w.stack.push(located);
-  while (!w.stack.empty()) {
-    const std::uint32_t c = w.stack.pop();
-    // The neighbours are likely cache misses: start all four loads at once.
-    for (int i = 0; i < 4; ++i)
-      __builtin_prefetch(cell(cell(c)[4 + i] >> 2));
+  // Breadth first: the cells still to search are the conflicts not yet read.
+  for (std::size_t head = 0; head < w.conflicts.size(); ++head) {
+    const std::uint32_t c = w.conflicts[head];
     w.conflicts.room(4);
-    w.stack.room(4);
     w.checked.room(4);
     w.boundary.room(4);
     for (int i = 0; i < 4; ++i) {
@@ -448,12 +443,14 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
       // Both outcomes are written and one is kept: the test's answer is a
       // coin toss, and a mispredicted branch cost more than the stores (the
       // filter gives its sign as data, see inConflict()).
+      // Its neighbours are the ones this search reads next if it is in
+      // conflict: start their loads now, a whole cell's tests ahead.
+      for (int j = 0; j < 4; ++j)
+        __builtin_prefetch(cell(nv[4 + j] >> 2));
       nv[0] |= kMark * std::uint32_t(conflict);
       nv[1] |= kChecked * std::uint32_t(!conflict);
       w.conflicts.next() = n;
       w.conflicts.keep(conflict);
-      w.stack.next() = n;
-      w.stack.keep(conflict);
       w.checked.next() = n;
       w.checked.keep(fresh && !conflict);
       // Written in place: a copy of a face built on the stack field by
@@ -813,13 +810,11 @@ DelaunayBuilder::mergeDuplicate(std::uint32_t p, std::uint32_t located, int j)
     vertex_cell_[p] = located;
   Worker& w = workers_[0];
   relabeled_[order_[v]] = order_[p];
-  w.stack.clear();
   w.conflicts.clear();
-  w.stack.push(located);
   w.conflicts.push(located);
   cell(located)[0] |= kMark;
-  while (!w.stack.empty()) {
-    std::uint32_t* cv = cell(w.stack.pop());
+  for (std::size_t head = 0; head < w.conflicts.size(); ++head) {
+    std::uint32_t* cv = cell(w.conflicts[head]);
     for (int i = 0; i < 4; ++i)
       if ((cv[i] & ~kMark) == v)
         cv[i] = (cv[i] & kMark) | p;
@@ -831,7 +826,6 @@ DelaunayBuilder::mergeDuplicate(std::uint32_t p, std::uint32_t located, int j)
         continue;
       cell(n)[0] |= kMark;
       w.conflicts.push(n);
-      w.stack.push(n);
     }
   }
   for (const std::uint32_t c : w.conflicts)

@@ -48,16 +48,6 @@ public:
     room(1);
     slots_[count_++] = x;
   }
-  T
-  pop()
-  {
-    return slots_[--count_];
-  }
-  bool
-  empty() const
-  {
-    return count_ == 0;
-  }
   std::size_t
   size() const
   {

@@ -43,13 +43,6 @@ TEST(ScratchList, KeepsWhatItIsToldToKeepThroughGrowth)
     ASSERT_EQ(std::vector<std::uint32_t>(list.begin(), list.end()), expected);
     for (std::size_t i = 0; i < expected.size(); ++i)
       ASSERT_EQ(list[i], expected[i]);
-    // pop() takes them back in reverse order.
-    while (!expected.empty()) {
-      ASSERT_FALSE(list.empty());
-      ASSERT_EQ(list.pop(), expected.back());
-      expected.pop_back();
-    }
-    EXPECT_TRUE(list.empty());
   }
   // push() makes its own room.
   list.clear();
@@ -57,6 +50,22 @@ TEST(ScratchList, KeepsWhatItIsToldToKeepThroughGrowth)
     list.push(i);
   ASSERT_EQ(list.size(), 10000u);
   for (std::uint32_t i = 0; i < 10000; ++i)
+    ASSERT_EQ(list[i], i);
+  // Read by index while it grows, as the breadth-first cavity search reads
+  // the cells it has still to visit: element x writes 2x+1 and 2x+2, so the
+  // list is 0, 1, 2, ... when every read saw what was written before it.
+  list.clear();
+  list.push(0);
+  for (std::size_t head = 0; head < list.size() && list.size() < 10000; ++head) {
+    const std::uint32_t x = list[head];
+    list.room(2);
+    list.next() = 2 * x + 1;
+    list.keep(true);
+    list.next() = 2 * x + 2;
+    list.keep(true);
+  }
+  ASSERT_GE(list.size(), 10000u);
+  for (std::uint32_t i = 0; i < list.size(); ++i)
     ASSERT_EQ(list[i], i);
 }
 
