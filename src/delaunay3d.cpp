@@ -135,7 +135,7 @@ private:
     std::size_t block_next = 0, block_end = 0; // fresh cells of its own
     Delaunay3D::BuildStats stats;
     // Scratch of one insertion.
-    detail::ScratchList<std::uint32_t> conflicts, checked;
+    detail::ScratchList<std::uint32_t> conflicts;
     struct BoundaryFace
     {
       std::uint32_t v[4]; // the new cell: the conflict cell with vertex i := p
@@ -219,11 +219,11 @@ private:
   void
   abandon(Worker& w)
   {
-    for (const std::uint32_t c : w.conflicts)
-      cell(c)[0] &= ~kMark;
-    for (const std::uint32_t c : w.checked)
-      cell(c)[1] &= ~kChecked;
-    w.checked.clear();
+    for (const std::uint32_t e : w.conflicts)
+      cell(e >> 2)[0] &= ~kMark;
+    // The cells tested and found not in conflict are the outer ones.
+    for (const Worker::BoundaryFace& f : w.boundary)
+      cell(f.outer >> 2)[1] &= ~kChecked;
   }
   void
   insertParallel(std::vector<std::uint32_t>& points,
@@ -420,14 +420,17 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
   w.conflicts.clear();
   w.boundary.clear();
   cell(located)[0] |= kMark;
-  w.conflicts.push(located);
+  w.conflicts.push(located << 2);
   // Breadth first: the cells still to search are the conflicts not yet read.
+  // Each entry is a cell and the face it was reached through (cell << 2 |
+  // face), which leads back into the cavity and is not searched again; the
+  // located cell's four faces all are.
   for (std::size_t head = 0; head < w.conflicts.size(); ++head) {
-    const std::uint32_t c = w.conflicts[head];
+    const std::uint32_t c = w.conflicts[head] >> 2, from = w.conflicts[head] & 3u;
     w.conflicts.room(4);
-    w.checked.room(4);
     w.boundary.room(4);
-    for (int i = 0; i < 4; ++i) {
+    for (std::uint32_t k = head == 0 ? 0 : 1; k < 4; ++k) {
+      const std::uint32_t i = (from + k) & 3u;
       const std::uint32_t adj = cell(c)[4 + i];
       const std::uint32_t n = adj >> 2;
       std::uint32_t* nv = cell(n);
@@ -449,10 +452,8 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
         __builtin_prefetch(cell(nv[4 + j] >> 2));
       nv[0] |= kMark * std::uint32_t(conflict);
       nv[1] |= kChecked * std::uint32_t(!conflict);
-      w.conflicts.next() = n;
+      w.conflicts.next() = adj; // n, and its face back to c
       w.conflicts.keep(conflict);
-      w.checked.next() = n;
-      w.checked.keep(fresh && !conflict);
       // Written in place: a copy of a face built on the stack field by
       // field stalls on the load of the whole (store forwarding fails).
       Worker::BoundaryFace& f = w.boundary.next();
@@ -463,7 +464,7 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
       f.v[3] = cv[3];
       f.v[i] = p;
       f.outer = adj;
-      f.i = i;
+      f.i = int(i);
       w.boundary.keep(!conflict);
     }
   }
@@ -475,9 +476,6 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
     abandon(w); // no room left in this pass
     return false;
   }
-  for (const std::uint32_t c : w.checked)
-    cell(c)[1] &= ~kChecked;
-  w.checked.clear();
   w.stats.conflict_cells += w.conflicts.size();
   w.stats.new_cells += nb;
   // New cells through p are neighbours when they share an edge of the cavity
@@ -522,13 +520,14 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
   std::uint32_t last = 0;
   for (std::size_t b = 0; b < nb; ++b) {
     const Worker::BoundaryFace& f = w.boundary[b];
-    const std::uint32_t nc = b < w.conflicts.size() ? w.conflicts[b] : addCell(w);
+    const std::uint32_t nc = b < w.conflicts.size() ? w.conflicts[b] >> 2 : addCell(w);
     std::memcpy(cell(nc), f.v, sizeof f.v);
     if (!vertex_cell_.empty())
       for (const std::uint32_t v : f.v)
         if (v != kInf)
           vertex_cell_[v] = nc; // in a parallel pass v is in the zone: no other thread writes it
     link(nc, f.i, f.outer >> 2, int(f.outer & 3u));
+    cell(f.outer >> 2)[1] &= ~kChecked; // tested, not in conflict: its flag goes
     last = nc;
     // Face k of nc (k != i) contains p and the two vertices other than k, i.
     for (const NewFace& face : kNewFaces[f.i]) {
@@ -575,8 +574,8 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
   // A cavity with many interior edges can have more cells than faces on its
   // boundary (rare, near co-spherical input): free the spare slots.
   for (std::size_t b = nb; b < w.conflicts.size(); ++b) {
-    cell(w.conflicts[b])[0] = kDead;
-    w.free.push_back(w.conflicts[b]);
+    cell(w.conflicts[b] >> 2)[0] = kDead;
+    w.free.push_back(w.conflicts[b] >> 2);
   }
   w.hint = last;
   return true;
