@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -518,17 +519,31 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
   }
 
   std::uint32_t last = 0;
+  // The next walk starts from the new cell whose centroid is nearest the
+  // next point in insertion order (p + 1): nearer than a cell at random.
+  const double* next = pt(std::min(p + 1, std::uint32_t(t_.numPoints() - 1)));
+  double nearest = std::numeric_limits<double>::infinity();
   for (std::size_t b = 0; b < nb; ++b) {
     const Worker::BoundaryFace& f = w.boundary[b];
     const std::uint32_t nc = b < w.conflicts.size() ? w.conflicts[b] >> 2 : addCell(w);
     std::memcpy(cell(nc), f.v, sizeof f.v);
+    if (f.v[0] != kInf && f.v[1] != kInf && f.v[2] != kInf && f.v[3] != kInf) {
+      const double* x[4] = {pt(f.v[0]), pt(f.v[1]), pt(f.v[2]), pt(f.v[3])};
+      double dist = 0.0; // 16 times the squared distance
+      for (int j = 0; j < 3; ++j) {
+        const double e = x[0][j] + x[1][j] + x[2][j] + x[3][j] - 4.0 * next[j];
+        dist += e * e;
+      }
+      last = dist < nearest ? nc : last;
+      nearest = std::min(dist, nearest);
+    }
     if (!vertex_cell_.empty())
       for (const std::uint32_t v : f.v)
         if (v != kInf)
           vertex_cell_[v] = nc; // in a parallel pass v is in the zone: no other thread writes it
     link(nc, f.i, f.outer >> 2, int(f.outer & 3u));
     cell(f.outer >> 2)[1] &= ~kChecked; // tested, not in conflict: its flag goes
-    last = nc;
+    last = nearest == std::numeric_limits<double>::infinity() ? nc : last;
     // Face k of nc (k != i) contains p and the two vertices other than k, i.
     for (const NewFace& face : kNewFaces[f.i]) {
       const int k = face.k, a = face.a, c = face.b;
