@@ -444,13 +444,13 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
         abandon(w); // the cavity leaves the zone: insert p later
         return false;
       }
-      // Both outcomes are written and one is kept: the test's answer is a
-      // coin toss, and a mispredicted branch cost more than the stores (the
-      // filter gives its sign as data, see inConflict()).
       // Its neighbours are the ones this search reads next if it is in
       // conflict: start their loads now, a whole cell's tests ahead.
       for (int j = 0; j < 4; ++j)
         __builtin_prefetch(cell(nv[4 + j] >> 2));
+      // Both outcomes are written and one is kept: the test's answer is a
+      // coin toss, and a mispredicted branch cost more than the stores (the
+      // filter gives its sign as data, see inConflict()).
       nv[0] |= kMark * std::uint32_t(conflict);
       nv[1] |= kChecked * std::uint32_t(!conflict);
       w.conflicts.next() = adj; // n, and its face back to c
@@ -520,7 +520,8 @@ DelaunayBuilder::insert(Worker& w, std::uint32_t p, std::uint32_t located)
 
   std::uint32_t last = 0;
   // The next walk starts from the new cell whose centroid is nearest the
-  // next point in insertion order (p + 1): nearer than a cell at random.
+  // next point in insertion order (p + 1): nearer than a cell at random. In
+  // a parallel pass a thread's next point may be another; it is a guess.
   const double* next = pt(std::min(p + 1, std::uint32_t(t_.numPoints() - 1)));
   double nearest = std::numeric_limits<double>::infinity();
   for (std::size_t b = 0; b < nb; ++b) {
