@@ -135,7 +135,8 @@ private:
     std::vector<std::uint32_t> free;           // freed cells, to be reused first
     std::size_t block_next = 0, block_end = 0; // fresh cells of its own
     Delaunay3D::BuildStats stats;
-    // Scratch of one insertion.
+    // Scratch of one insertion. The conflict cells as neighbour fields
+    // (cell << 2 | the face it was reached through), in search order.
     detail::ScratchList<std::uint32_t> conflicts;
     struct BoundaryFace
     {
@@ -826,10 +827,10 @@ DelaunayBuilder::mergeDuplicate(std::uint32_t p, std::uint32_t located, int j)
   Worker& w = workers_[0];
   relabeled_[order_[v]] = order_[p];
   w.conflicts.clear();
-  w.conflicts.push(located);
+  w.conflicts.push(located << 2);
   cell(located)[0] |= kMark;
   for (std::size_t head = 0; head < w.conflicts.size(); ++head) {
-    std::uint32_t* cv = cell(w.conflicts[head]);
+    std::uint32_t* cv = cell(w.conflicts[head] >> 2);
     for (int i = 0; i < 4; ++i)
       if ((cv[i] & ~kMark) == v)
         cv[i] = (cv[i] & kMark) | p;
@@ -840,11 +841,11 @@ DelaunayBuilder::mergeDuplicate(std::uint32_t p, std::uint32_t located, int j)
       if (cell(n)[0] & kMark)
         continue;
       cell(n)[0] |= kMark;
-      w.conflicts.push(n);
+      w.conflicts.push(cv[4 + i]);
     }
   }
-  for (const std::uint32_t c : w.conflicts)
-    cell(c)[0] &= ~kMark;
+  for (const std::uint32_t e : w.conflicts)
+    cell(e >> 2)[0] &= ~kMark;
 }
 
 bool
