@@ -23,42 +23,40 @@ namespace
 
 constexpr std::uint32_t kNone = Delaunay3D::kNone;
 
-/** A cell's circumcentre; its radius is CellLabels::radius (the labels
- * keep that, and one copy is 8 bytes a cell less at the flood's peak). */
-struct Sphere
-{
-  double centre[3];
-};
-
 double
 dot3(const double* x, const double* y)
 {
   return x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
 }
 
-/** cos of the angle between the outward normals of two spheres where they
- * meet: (Ra^2 + Rb^2 - d^2) / (2 Ra Rb), written so that it does not
- * overflow; 0 (undecided) when either is flat. */
-double
-meetingDepth(const Sphere& a, double ra, const Sphere& b, double rb)
+/** Can two spheres meet at a depth (neither is flat nor at infinity)? */
+bool
+bothRound(double ra, double rb)
 {
-  if (!std::isfinite(ra) || !std::isfinite(rb) || !(ra > 0.0) || !(rb > 0.0))
-    return 0.0;
+  return std::isfinite(ra) && std::isfinite(rb) && ra > 0.0 && rb > 0.0;
+}
+
+/** cos of the angle between the outward normals of two spheres where they
+ * meet, centres \a a and \a b (both round): (Ra^2 + Rb^2 - d^2) / (2 Ra Rb),
+ * written so that it does not overflow. */
+double
+meetingDepth(const double* a, double ra, const double* b, double rb)
+{
   double d[3];
   for (int j = 0; j < 3; ++j)
-    d[j] = a.centre[j] - b.centre[j];
+    d[j] = a[j] - b[j];
   const double dd = std::sqrt(dot3(d, d));
   const double x = ra / rb, y = rb / ra, z = dd / ra;
   const double depth = 0.5 * (x + y - z * (dd / rb));
   return std::clamp(depth, -1.0, 1.0);
 }
 
-struct Pending
-{
-  float confidence;
-  std::uint32_t cell;
-  std::uint8_t inside;
-};
+/** An offer in the flood's queue: cell << 1 | inside. Its confidence is
+ * the cell's best for that label: a better offer for it comes later into
+ * the same bucket or a higher one, so it is taken first, and settles the
+ * cell; 4 bytes an entry where there were 12 (tens of millions of them on
+ * millions of points). */
+using Pending = std::uint32_t;
 
 /** The flood's queue: the most confident first, by buckets of 1/kBuckets
  * of the range [-1, 1], last in first out within a bucket. The order within
@@ -76,9 +74,9 @@ public:
     return size_ == 0;
   }
   void
-  push(const Pending& p)
+  push(Pending p, float confidence)
   {
-    const int b = bucketOf(p.confidence);
+    const int b = bucketOf(confidence);
     buckets_[b].push_back(p);
     top_ = std::max(top_, b);
     ++size_;
@@ -123,22 +121,26 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
   for (std::size_t i = 0; i < 3 * np; ++i)
     unit[i] = timesPow2(dt.point(0)[i], -scale);
   auto point = [&](std::uint32_t v) { return &unit[3 * std::size_t(v)]; };
+  // A finite cell's circumsphere: its radius, its centre into \a centre.
+  // The centres are not kept (24 bytes a cell, the largest array here on
+  // millions of cells): each pass below makes those it needs again, the
+  // same numbers from the same points.
+  auto sphereOf = [&](std::uint32_t c, double* centre) {
+    return cellCircumsphere(point(dt.vertex(c, 0)),
+                            point(dt.vertex(c, 1)),
+                            point(dt.vertex(c, 2)),
+                            point(dt.vertex(c, 3)),
+                            centre);
+  };
   CellLabels out;
   out.radius.resize(nc);
   std::vector<double>& radius = out.radius;
-  std::vector<Sphere> sphere(nc);
   parallelFor(nc, threadCount(threads), [&](std::size_t begin, std::size_t end, unsigned) {
     for (std::size_t c = begin; c < end; ++c) {
       const auto cell = static_cast<std::uint32_t>(c);
-      if (dt.isInfinite(cell)) {
-        radius[c] = std::numeric_limits<double>::infinity();
-        continue;
-      }
-      radius[c] = cellCircumsphere(point(dt.vertex(cell, 0)),
-                                   point(dt.vertex(cell, 1)),
-                                   point(dt.vertex(cell, 2)),
-                                   point(dt.vertex(cell, 3)),
-                                   sphere[c].centre);
+      double centre[3];
+      radius[c] =
+          dt.isInfinite(cell) ? std::numeric_limits<double>::infinity() : sphereOf(cell, centre);
     }
   });
 
@@ -199,8 +201,11 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
     if (!on_hull[p] && pole1[p] == kNone)
       continue;
     double* dir = &pole_dir[3 * std::size_t(p)];
+    double centre[3];
+    if (!on_hull[p])
+      sphereOf(pole1[p], centre);
     for (int j = 0; j < 3; ++j)
-      dir[j] = on_hull[p] ? normal[3 * p + j] : sphere[pole1[p]].centre[j] - point(p)[j];
+      dir[j] = on_hull[p] ? normal[3 * p + j] : centre[j] - point(p)[j];
     const double n = std::sqrt(dot3(dir, dir));
     if (n > 0.0)
       for (int j = 0; j < 3; ++j)
@@ -208,6 +213,13 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
   }
   std::vector<double> pole2_cos(np, 0.0);
   std::vector<std::vector<double>> range_cos(parts);
+  // The second poles, and the depth at which each face's two spheres meet,
+  // once per face (the flood then reads 16 bytes of its own cell where it
+  // read 32 of each neighbour's, and divides nothing), in one pass: both
+  // need each cell's centre. The cell with the smaller index writes both
+  // sides of a face, so no two threads write one slot. The flood compares
+  // offers as floats: the same labels.
+  std::vector<std::array<float, 4>> depth(nc);
   parallelFor(nc, parts, [&](std::size_t begin, std::size_t end, unsigned t) {
     std::vector<std::uint32_t>& pole = t == 0 ? pole2 : range_pole[t];
     std::vector<double>& cosines = t == 0 ? pole2_cos : range_cos[t];
@@ -215,17 +227,35 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
       pole.assign(np, kNone);
       cosines.assign(np, 0.0);
     }
+    // The centres made last, by cell id: a cell's neighbours of higher index
+    // are mostly needed again within a few thousand cells (sortCells()).
+    struct Made
+    {
+      std::uint32_t cell = kNone;
+      double centre[3];
+    };
+    std::vector<Made> made(std::size_t(1) << 13);
+    auto centreOf = [&](std::uint32_t c) {
+      Made& m = made[c & (made.size() - 1)];
+      if (m.cell != c) {
+        m.cell = c;
+        sphereOf(c, m.centre);
+      }
+      return m.centre;
+    };
     for (auto c = static_cast<std::uint32_t>(begin); c < end; ++c) {
-      if (dt.isInfinite(c) || !std::isfinite(radius[c]))
-        continue;
-      for (int i = 0; i < 4; ++i) {
+      const bool round = !dt.isInfinite(c) && std::isfinite(radius[c]);
+      double centre[3];
+      if (round)
+        std::copy(centreOf(c), centreOf(c) + 3, centre);
+      for (int i = 0; i < 4 && round; ++i) {
         const std::uint32_t p = dt.vertex(c, i);
         if (!on_hull[p] && pole1[p] == kNone)
           continue;
         const double* dir = &pole_dir[3 * std::size_t(p)];
         double e[3];
         for (int j = 0; j < 3; ++j)
-          e[j] = sphere[c].centre[j] - point(p)[j];
+          e[j] = centre[j] - point(p)[j];
         const double ne = std::sqrt(dot3(e, e));
         if (!(ne > 0.0))
           continue;
@@ -234,6 +264,16 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
           pole[p] = c;
           cosines[p] = cosine;
         }
+      }
+      for (int i = 0; i < 4; ++i) {
+        const std::uint32_t n = dt.neighbor(c, i);
+        if (n < c)
+          continue;
+        const float d = bothRound(radius[c], radius[n])
+                            ? float(meetingDepth(centre, radius[c], centreOf(n), radius[n]))
+                            : 0.0f; // undecided
+        depth[c][i] = d;
+        depth[n][dt.mirrorIndex(c, i)] = d;
       }
     }
   });
@@ -246,24 +286,6 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
         }
   range_pole = {};
   range_cos = {};
-
-  // The depth at which each face's two spheres meet, once per face, on
-  // threads (the flood then reads 16 bytes of its own cell where it read
-  // 32 of each neighbour's, and divides nothing). The cell with the smaller
-  // index writes both sides, so no two threads write one slot. The flood
-  // compares offers as floats: the same labels.
-  std::vector<std::array<float, 4>> depth(nc);
-  parallelFor(nc, threadCount(threads), [&](std::size_t begin, std::size_t end, unsigned) {
-    for (auto c = static_cast<std::uint32_t>(begin); c < end; ++c)
-      for (int i = 0; i < 4; ++i) {
-        const std::uint32_t n = dt.neighbor(c, i);
-        if (n < c)
-          continue;
-        const auto d = float(meetingDepth(sphere[c], radius[c], sphere[n], radius[n]));
-        depth[c][i] = d;
-        depth[n][dt.mirrorIndex(c, i)] = d;
-      }
-  });
 
   // The cells behind the hull: cos = n . (centre - a) / R for the half-space
   // beyond the hull face, n its outward unit normal.
@@ -280,9 +302,10 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
     const double w[3] = {
         u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
     const double nw = std::sqrt(dot3(w, w));
-    double e[3];
+    double centre[3], e[3];
+    sphereOf(b, centre);
     for (int j = 0; j < 3; ++j)
-      e[j] = sphere[b].centre[j] - a[j];
+      e[j] = centre[j] - a[j];
     if (nw > 0.0)
       beyond[h] = std::clamp(dot3(w, e) / (nw * radius[b]), -1.0, 1.0);
   }
@@ -291,32 +314,29 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
   unit = std::vector<double>();
   normal = std::vector<double>();
   pole_dir = std::vector<double>();
-  sphere = std::vector<Sphere>();
 
   out.inside.assign(nc, 0);
-  out.confidence.assign(nc, -2.0f);
   BucketQueue queue;
   // An offer no better than one the cell already has for that label is
   // dropped: it could only ever pop as stale. Both labels' best side by
-  // side, and a settled cell's at +infinity, which no offer beats: one
-  // array where there were three, a byte a cell less at the flood.
+  // side; a settled cell's first at +infinity, its second its confidence,
+  // which becomes out.confidence: one array where there were four.
   constexpr float kDone = std::numeric_limits<float>::infinity();
   std::vector<std::array<float, 2>> best(nc, {-3.0f, -3.0f});
   auto done = [&](std::uint32_t c) { return best[c][0] == kDone; };
-  auto finish = [&](std::uint32_t c) { best[c] = {kDone, kDone}; };
+  auto finish = [&](std::uint32_t c, float confidence) { best[c] = {kDone, confidence}; };
   auto offer = [&](std::uint32_t c, bool inside, double confidence) {
-    if (c == kNone || !(float(confidence) > best[c][inside])) // done (infinite too): never
+    if (c == kNone || done(c) || !(float(confidence) > best[c][inside])) // infinite too: never
       return;
     best[c][inside] = float(confidence);
-    queue.push(Pending{float(confidence), c, std::uint8_t(inside)});
+    queue.push(c << 1 | std::uint32_t(inside), float(confidence));
     // Last in, first out: it is often the next to settle.
     dt.prefetch(c);
     prefetch(&depth[c]);
   };
   auto settle = [&](std::uint32_t c, bool inside, float confidence) {
-    finish(c);
+    finish(c, confidence);
     out.inside[c] = inside;
-    out.confidence[c] = confidence;
     for (int i = 0; i < 4; ++i) {
       const std::uint32_t n = dt.neighbor(c, i);
       if (!done(n))
@@ -334,13 +354,13 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
   if (seen)
     for (std::uint32_t c = 0; c < nc; ++c)
       if ((*seen)[c])
-        finish(c); // before any offer, so none can take them
+        finish(c, 1.0f); // before any offer, so none can take them
   if (seen)
     for (std::uint32_t c = 0; c < nc; ++c)
       if ((*seen)[c])
         settle(c, false, 1.0f);
   for (std::size_t h = 0; h < hull.size(); ++h) { // the infinite cells, in cell order
-    finish(hull[h].first);
+    finish(hull[h].first, -2.0f);
     offer(dt.neighbor(hull[h].first, hull[h].second), false, beyond[h]);
   }
   for (std::uint32_t p = 0; p < np; ++p)
@@ -349,10 +369,15 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
 
   while (!queue.empty()) {
     const Pending e = queue.pop();
-    if (done(e.cell))
+    const std::uint32_t c = e >> 1;
+    if (done(c))
       continue;
-    settle(e.cell, e.inside != 0, e.confidence);
+    settle(c, (e & 1u) != 0, best[c][e & 1u]);
   }
+  depth = std::vector<std::array<float, 4>>();
+  out.confidence.resize(nc);
+  for (std::size_t c = 0; c < nc; ++c) // never settled (cut off from the hull): -2
+    out.confidence[c] = done(std::uint32_t(c)) ? best[c][1] : -2.0f;
   return out;
 }
 

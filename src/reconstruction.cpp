@@ -151,12 +151,15 @@ constrain(Reconstruction& out,
 }
 
 /** The pipeline on the points in the order given. \a planar: whether they
- * lie exactly in one plane, when the caller knows (null: found here). */
+ * lie exactly in one plane, when the caller knows (null: found here).
+ * \a copy (or null): the vector \a xyz points into, freed once the
+ * tetrahedrization holds its own copy. */
 Reconstruction
 reconstructAsGiven(const double* xyz,
                    std::size_t n,
                    const ReconstructionOptions& options,
-                   const bool* planar_known = nullptr)
+                   const bool* planar_known = nullptr,
+                   std::vector<double>* copy = nullptr)
 {
   using Clock = std::chrono::steady_clock;
   Reconstruction out;
@@ -208,6 +211,8 @@ reconstructAsGiven(const double* xyz,
   Delaunay3D dt;
   Clock::time_point t0 = Clock::now();
   const bool built = dt.build(xyz, n, options.threads);
+  if (copy)
+    std::vector<double>().swap(*copy); // 24 bytes a point less at every later peak
   // The later stages walk from cell to neighbour: keep neighbours in cache.
   if (built)
     dt.sortCells(options.threads);
@@ -379,7 +384,7 @@ reconstruct(const double* xyz, std::size_t n, const ReconstructionOptions& optio
       for (std::uint32_t& v : face)
         v = rank[v];
   }
-  Reconstruction out = reconstructAsGiven(sorted.data(), n, in_order, &planar);
+  Reconstruction out = reconstructAsGiven(sorted.data(), n, in_order, &planar, &sorted);
   auto back = [&](std::uint32_t& v) { v = order[v]; };
   for (auto& t : out.triangles)
     std::for_each(t.begin(), t.end(), back);
