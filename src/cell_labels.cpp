@@ -51,11 +51,9 @@ meetingDepth(const double* a, double ra, const double* b, double rb)
   return std::clamp(depth, -1.0, 1.0);
 }
 
-/** An offer in the flood's queue: cell << 1 | inside. Its confidence is
- * the cell's best for that label: a better offer for it comes later into
- * the same bucket or a higher one, so it is taken first, and settles the
- * cell; 4 bytes an entry where there were 12 (tens of millions of them on
- * millions of points). */
+/** An offer in the flood's queue: cell << 1 | inside (its confidence only
+ * chooses its bucket): 4 bytes an entry, tens of millions of them on
+ * millions of points. */
 using Pending = std::uint32_t;
 
 /** The flood's queue: the most confident first, by buckets of 1/kBuckets
@@ -319,14 +317,14 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
   BucketQueue queue;
   // An offer no better than one the cell already has for that label is
   // dropped: it could only ever pop as stale. Both labels' best side by
-  // side; a settled cell's first at +infinity, its second its confidence,
-  // which becomes out.confidence: one array where there were four.
+  // side, and a settled cell's at +infinity, which no offer beats: one
+  // array where there were three, a byte a cell less at the flood.
   constexpr float kDone = std::numeric_limits<float>::infinity();
   std::vector<std::array<float, 2>> best(nc, {-3.0f, -3.0f});
   auto done = [&](std::uint32_t c) { return best[c][0] == kDone; };
-  auto finish = [&](std::uint32_t c, float confidence) { best[c] = {kDone, confidence}; };
+  auto finish = [&](std::uint32_t c) { best[c] = {kDone, kDone}; };
   auto offer = [&](std::uint32_t c, bool inside, double confidence) {
-    if (c == kNone || done(c) || !(float(confidence) > best[c][inside])) // infinite too: never
+    if (c == kNone || !(float(confidence) > best[c][inside])) // done (infinite too): never
       return;
     best[c][inside] = float(confidence);
     queue.push(c << 1 | std::uint32_t(inside), float(confidence));
@@ -334,8 +332,8 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
     dt.prefetch(c);
     prefetch(&depth[c]);
   };
-  auto settle = [&](std::uint32_t c, bool inside, float confidence) {
-    finish(c, confidence);
+  auto settle = [&](std::uint32_t c, bool inside) {
+    finish(c);
     out.inside[c] = inside;
     for (int i = 0; i < 4; ++i) {
       const std::uint32_t n = dt.neighbor(c, i);
@@ -354,13 +352,13 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
   if (seen)
     for (std::uint32_t c = 0; c < nc; ++c)
       if ((*seen)[c])
-        finish(c, 1.0f); // before any offer, so none can take them
+        finish(c); // before any offer, so none can take them
   if (seen)
     for (std::uint32_t c = 0; c < nc; ++c)
       if ((*seen)[c])
-        settle(c, false, 1.0f);
+        settle(c, false);
   for (std::size_t h = 0; h < hull.size(); ++h) { // the infinite cells, in cell order
-    finish(hull[h].first, -2.0f);
+    finish(hull[h].first);
     offer(dt.neighbor(hull[h].first, hull[h].second), false, beyond[h]);
   }
   for (std::uint32_t p = 0; p < np; ++p)
@@ -372,12 +370,8 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
     const std::uint32_t c = e >> 1;
     if (done(c))
       continue;
-    settle(c, (e & 1u) != 0, best[c][e & 1u]);
+    settle(c, (e & 1u) != 0);
   }
-  depth = std::vector<std::array<float, 4>>();
-  out.confidence.resize(nc);
-  for (std::size_t c = 0; c < nc; ++c) // never settled (cut off from the hull): -2
-    out.confidence[c] = done(std::uint32_t(c)) ? best[c][1] : -2.0f;
   return out;
 }
 

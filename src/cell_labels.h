@@ -24,9 +24,6 @@ struct CellLabels
 {
   /** Per cell: 1 inside, 0 outside (infinite cells: 0). */
   std::vector<std::uint8_t> inside;
-  /** Per cell: how sure the label is, in [-1, 1] (the intersection depth
-   * that carried it there). */
-  std::vector<float> confidence;
   /** Per cell: its circumradius at the labelling's unit scale (a power of
    * two times the true one; +infinity for flat and infinite cells). */
   std::vector<double> radius;
