@@ -670,6 +670,18 @@ Constrictor::fillResult(ConstrictionResult& result) const
   result.removed_refinement = refined_;
   result.carved_sets = carved_sets_;
   result.carved_cells = carved_cells_;
+  // Counted first: grown by doubling, the two arrays would hold up to twice
+  // their size at the pipeline's end, which on millions of points is its
+  // peak of memory.
+  std::size_t cells = 0, faces = 0;
+  for (std::uint32_t c = 0; c < dt_.numCells(); ++c)
+    if (!state_[c].removed) {
+      ++cells;
+      for (int i = 0; i < 4; ++i)
+        faces += state_[dt_.neighbor(c, i)].removed;
+    }
+  result.interior_cells.reserve(result.interior_cells.size() + cells);
+  result.triangles.reserve(result.triangles.size() + faces);
   long double six_volume = 0.0L;
   for (std::uint32_t c = 0; c < dt_.numCells(); ++c) {
     if (state_[c].removed)

@@ -23,10 +23,14 @@ DirectedEdges::DirectedEdges(const std::vector<Triangle>& triangles)
   for (std::size_t i = 1; i < first_.size(); ++i)
     first_[i] += first_[i - 1];
   edges_.resize(3 * triangles.size());
-  std::vector<std::size_t> fill(first_.begin(), first_.end() - 1);
+  // first_[u] is u's fill position, which ends at the start of u + 1's
+  // bucket; shifted back by one afterwards.
   for (std::uint32_t t = 0; t < triangles.size(); ++t)
     for (std::uint32_t k = 0; k < 3; ++k)
-      edges_[fill[triangles[t][k]]++] = Edge{triangles[t][(k + 1) % 3], t, k};
+      edges_[first_[triangles[t][k]]++] = Edge{triangles[t][(k + 1) % 3], t << 2 | k};
+  for (std::size_t u = first_.size() - 1; u > 0; --u)
+    first_[u] = first_[u - 1];
+  first_[0] = 0;
   for (std::size_t u = 0; u + 1 < first_.size(); ++u)
     std::sort(edges_.begin() + std::ptrdiff_t(first_[u]),
               edges_.begin() + std::ptrdiff_t(first_[u + 1]),

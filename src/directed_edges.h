@@ -18,12 +18,15 @@ namespace detail
  * from its vertex k to vertex (k + 1) % 3), bucketed by u (a counting sort
  * over the vertex ids) and sorted by v within a bucket: finding an edge is a
  * short search in one bucket, not one over all edges, which matters for the
- * millions of lookups of a closedness check. */
+ * millions of lookups of a closedness check. For fewer than kMaxTriangles
+ * triangles (a triangle's index and its corner share 32 bits, so that an
+ * edge is 8 bytes: tens of millions of them on millions of points). */
 class DirectedEdges
 {
 public:
   using Triangle = std::array<std::uint32_t, 3>;
   static constexpr std::size_t kNone = ~std::size_t(0);
+  static constexpr std::size_t kMaxTriangles = std::size_t(1) << 30;
 
   explicit DirectedEdges(const std::vector<Triangle>& triangles);
 
@@ -57,13 +60,13 @@ public:
   std::uint32_t
   triangle(std::size_t e) const
   {
-    return edges_[e].tri;
+    return edges_[e].tri_corner >> 2;
   }
   /** Which edge of its triangle \a e is (0, 1, 2). */
   int
   corner(std::size_t e) const
   {
-    return int(edges_[e].corner);
+    return int(edges_[e].tri_corner & 3u);
   }
   /** The first edge u -> v, or kNone. */
   std::size_t
@@ -73,8 +76,7 @@ private:
   struct Edge
   {
     std::uint32_t to;
-    std::uint32_t tri;
-    std::uint32_t corner;
+    std::uint32_t tri_corner; ///< triangle << 2 | corner
   };
   std::vector<std::size_t> first_; // per vertex id, and one past the last
   std::vector<Edge> edges_;

@@ -32,6 +32,8 @@ isClosedSphere(const std::vector<std::array<std::uint32_t, 3>>& triangles,
   for (const auto& t : triangles)
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
       return fail("degenerate triangle");
+  if (triangles.size() >= DirectedEdges::kMaxTriangles)
+    return fail("more triangles than the check can index");
   const DirectedEdges edges(triangles);
   // The per-vertex checks read only: each thread checks a range of vertices
   // up to its first failure, and the failure at the smallest vertex is the

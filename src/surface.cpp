@@ -24,6 +24,8 @@ Surface::build(const std::vector<Triangle>& triangles, std::size_t num_points)
   for (std::uint32_t t = 0; t < tri_.size(); ++t)
     for (int e = 0; e < 3; ++e)
       around_[tri_[t][e]] = t;
+  if (tri_.size() >= DirectedEdges::kMaxTriangles)
+    return false;
   // The twin of u -> v is v -> u.
   const DirectedEdges edges(tri_);
   for (std::uint32_t u = 0; u < edges.numIds(); ++u)

@@ -31,7 +31,8 @@ public:
   static constexpr std::uint32_t kNone = 0xffffffffu;
 
   /** From a closed oriented 2-manifold; false (and nothing built) if an edge
-   * is not shared by exactly two oppositely oriented triangles. */
+   * is not shared by exactly two oppositely oriented triangles, or there are
+   * DirectedEdges::kMaxTriangles or more. */
   bool
   build(const std::vector<Triangle>& triangles, std::size_t num_points);
 
