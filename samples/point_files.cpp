@@ -69,28 +69,17 @@ parseObj(const std::string& text, PointSet& points, std::string& error)
   return true;
 }
 
-bool
-readPoints(const std::string& path, PointSet& points, std::string& error)
+namespace
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = "cannot open '" + path + "'";
-    return false;
-  }
-  const std::string e = lowerExtension(path);
-  bool (*parse)(const std::string&, PointSet&, std::string&) = nullptr;
-  if (e == ".xyz" || e == ".txt")
-    parse = parseXyz;
-  else if (e == ".pcd")
-    parse = parsePcd;
-  else if (e == ".ply")
-    parse = parsePly;
-  else if (e == ".obj")
-    parse = parseObj;
-  else {
-    error = "unknown input extension of '" + path + "' (expected .pcd, .ply, .obj or .xyz)";
-    return false;
-  }
+
+/** The file in one string, parsed by \a parse. */
+bool
+readWhole(std::ifstream& in,
+          const std::string& path,
+          bool (*parse)(const std::string&, PointSet&, std::string&),
+          PointSet& points,
+          std::string& error)
+{
   // Read whole: in one piece when the size is known (no stream copies of
   // what can be a large file), else (a pipe) through the stream buffer.
   std::string bytes;
@@ -117,6 +106,45 @@ readPoints(const std::string& path, PointSet& points, std::string& error)
     error = "cannot read a point cloud from '" + path + "': " + why;
     return false;
   }
+  return true;
+}
+
+} // namespace
+
+bool
+readPoints(const std::string& path, PointSet& points, std::string& error)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error = "cannot open '" + path + "'";
+    return false;
+  }
+  const std::string e = lowerExtension(path);
+  bool (*parse)(const std::string&, PointSet&, std::string&) = nullptr;
+  if (e == ".xyz" || e == ".txt")
+    parse = parseXyz;
+  else if (e == ".pcd")
+    parse = parsePcd;
+  else if (e == ".ply")
+    parse = parsePly;
+  else if (e == ".obj")
+    parse = parseObj;
+  else {
+    error = "unknown input extension of '" + path + "' (expected .pcd, .ply, .obj or .xyz)";
+    return false;
+  }
+  std::string why;
+  if (parse == parseXyz) {
+    // In blocks of lines: a text file is several times the size of its
+    // points, and a program that keeps its freed heap would keep it all.
+    points = PointSet();
+    if (!pcl_gamma::readXyz(in, "line", points.xyz, &why)) {
+      error = "cannot read a point cloud from '" + path + "': " + why;
+      return false;
+    }
+  }
+  else if (!readWhole(in, path, parse, points, error))
+    return false;
   if (points.size() == 0) {
     error = "'" + path + "' has no points";
     return false;
