@@ -30,30 +30,59 @@ Delaunay3D::sortCells(unsigned threads)
     for (std::size_t r = 0; r < np; ++r)
       rank[order[r]] = static_cast<std::uint32_t>(r);
   }
-  // The sorted copy is allocated first and holds the scratch below until the
-  // rows are written: on millions of cells, touching fresh pages costs more
-  // than the work (8 numbers a cell: ranked 4, first 1, rest 3).
-  BigArray<std::uint32_t> sorted;
-  sorted.resize(cells_.size());
-  std::uint32_t* ranked = sorted.data();  // per new place: rest (3), then the old id
-  std::uint32_t* first = ranked + 4 * nc; // per cell: its smallest rank
-  std::uint32_t* rest = first + nc;       // per cell: the other three, ascending
   // Each cell's ranks, sorted: the first is its bucket, the rest order the
   // bucket, so that the order depends on the cells only, not on the order
   // the build made them in (a parallel build then gives the same result).
-  // One pass in cell order. place[c] packs the new position of each old
-  // index, 2 bits each: the vertices in one even permutation (orientation
-  // kept), the smallest id first, then the smallest of the other three.
+  auto ranksOf = [&](std::size_t c) {
+    const std::uint32_t* w = &cells_[8 * c];
+    std::array<std::uint32_t, 4> r;
+    for (int i = 0; i < 4; ++i)
+      r[i] = w[i] == kInfinite ? std::uint32_t(np) : rank[w[i]];
+    std::sort(r.begin(), r.end());
+    return r;
+  };
+  // Counting sort by the first rank (np + 1 buckets, the vertex at infinity
+  // last), then each bucket by the rest. The cells go to their buckets with
+  // their ranks, so the buckets' sorts read memory in order (the scattered
+  // writes overlap; scattered reads would wait one by one).
+  // On threads: each range of cells counts its own, and its cells go after
+  // those of the ranges before it in each bucket, as in one pass in order.
+  // Scratch: 4 numbers a cell (the rest, then the old id, per new place),
+  // which later hold the new rows' vertices.
+  BigArray<std::uint32_t> ranked;
+  ranked.resize(4 * nc);
+  const unsigned parts = std::min(threads, 8u);
+  std::vector<std::vector<std::uint32_t>> next(parts);
+  detail::parallelFor(nc, parts, [&](std::size_t begin, std::size_t end, unsigned t) {
+    next[t].assign(np + 1, 0);
+    for (std::size_t c = begin; c < end; ++c)
+      ++next[t][ranksOf(c)[0]];
+  });
+  std::vector<std::uint32_t> start(np + 2, 0);
+  {
+    std::uint32_t sum = 0;
+    for (std::size_t r = 0; r <= np; ++r) {
+      start[r] = sum;
+      for (std::vector<std::uint32_t>& counts : next)
+        if (!counts.empty()) {
+          const std::uint32_t count = counts[r];
+          counts[r] = sum;
+          sum += count;
+        }
+    }
+    start[np + 1] = sum;
+  }
+  // place[c] packs the new position of each old index, 2 bits each: the
+  // vertices in one even permutation (orientation kept), the smallest id
+  // first, then the smallest of the other three.
   std::vector<std::uint8_t> place(nc);
-  detail::parallelFor(nc, threads, [&](std::size_t begin, std::size_t end, unsigned) {
+  detail::parallelFor(nc, parts, [&](std::size_t begin, std::size_t end, unsigned t) {
     for (std::size_t c = begin; c < end; ++c) {
+      const std::array<std::uint32_t, 4> r = ranksOf(c);
+      std::uint32_t* to_place = &ranked[4 * std::size_t(next[t][r[0]]++)];
+      std::copy(r.begin() + 1, r.end(), to_place);
+      to_place[3] = static_cast<std::uint32_t>(c);
       const std::uint32_t* w = &cells_[8 * c];
-      std::array<std::uint32_t, 4> r;
-      for (int i = 0; i < 4; ++i)
-        r[i] = w[i] == kInfinite ? std::uint32_t(np) : rank[w[i]];
-      std::sort(r.begin(), r.end());
-      first[c] = r[0];
-      std::copy(r.begin() + 1, r.end(), rest + 3 * c);
       int a = 0;
       for (int i = 1; i < 4; ++i)
         if (w[i] < w[a])
@@ -75,47 +104,13 @@ Delaunay3D::sortCells(unsigned threads)
       place[c] = packed;
     }
   });
-  // Counting sort by the first rank (np + 1 buckets, the vertex at infinity
-  // last), then each bucket by the rest. The cells go to their buckets with
-  // their ranks, so the buckets' sorts read memory in order (the scattered
-  // writes overlap; scattered reads would wait one by one).
-  // On threads: each range of cells counts its own, and its cells go after
-  // those of the ranges before it in each bucket, as in one pass in order.
-  const unsigned parts = std::min(threads, 8u);
-  std::vector<std::vector<std::uint32_t>> next(parts);
-  detail::parallelFor(nc, parts, [&](std::size_t begin, std::size_t end, unsigned t) {
-    next[t].assign(np + 1, 0);
-    for (std::size_t c = begin; c < end; ++c)
-      ++next[t][first[c]];
-  });
-  std::vector<std::uint32_t> start(np + 2, 0);
-  {
-    std::uint32_t sum = 0;
-    for (std::size_t r = 0; r <= np; ++r) {
-      start[r] = sum;
-      for (std::vector<std::uint32_t>& counts : next)
-        if (!counts.empty()) {
-          const std::uint32_t count = counts[r];
-          counts[r] = sum;
-          sum += count;
-        }
-    }
-    start[np + 1] = sum;
-  }
-  detail::parallelFor(nc, parts, [&](std::size_t begin, std::size_t end, unsigned t) {
-    for (std::size_t c = begin; c < end; ++c) {
-      std::uint32_t* to_place = ranked + 4 * std::size_t(next[t][first[c]]++);
-      std::copy(rest + 3 * c, rest + 3 * c + 3, to_place);
-      to_place[3] = static_cast<std::uint32_t>(c);
-    }
-  });
   next = {};
   std::vector<std::uint32_t> to(nc);
   detail::parallelFor(np + 1, threads, [&](std::size_t begin, std::size_t end, unsigned) {
     using Entry = std::array<std::uint32_t, 4>; // rest, then the old id
     for (std::size_t r = begin; r < end; ++r) {
       // Insertion sort: a bucket holds a few cells.
-      std::uint32_t* b = ranked + 4 * std::size_t(start[r]);
+      std::uint32_t* b = &ranked[4 * std::size_t(start[r])];
       const std::size_t size = start[r + 1] - start[r];
       for (std::size_t i = 1; i < size; ++i) {
         Entry x;
@@ -133,23 +128,39 @@ Delaunay3D::sortCells(unsigned threads)
   });
   std::vector<std::uint32_t>().swap(start);
   auto newIndex = [&](std::uint32_t c, std::uint32_t i) { return (place[c] >> (2 * i)) & 3u; };
-  // Out of place: every row moves independently, so the cache misses of the
-  // scattered writes overlap (following the permutation's cycles in place
-  // makes each miss wait for the last, and takes three times as long). The
-  // scratch in `sorted` is not needed any more.
+  // The rows move with half a row of scratch a cell, each half out of
+  // place, so that the cache misses of the scattered writes overlap
+  // (following the permutation's cycles in place makes each miss wait for
+  // the last, and takes three times as long). First the new rows' vertices
+  // into the scratch; then each row's new neighbours into its own vertex
+  // half, which is free now; then those to the neighbour half of their new
+  // row (all reads from first halves, all writes to second halves); last
+  // the vertices back from the scratch.
+  std::uint32_t* vertices = ranked.data();
+  detail::parallelFor(nc, threads, [&](std::size_t begin, std::size_t end, unsigned) {
+    for (std::size_t c = begin; c < end; ++c)
+      for (std::uint32_t i = 0; i < 4; ++i)
+        vertices[4 * std::size_t(to[c]) + newIndex(std::uint32_t(c), i)] = cells_[8 * c + i];
+  });
   detail::parallelFor(nc, threads, [&](std::size_t begin, std::size_t end, unsigned) {
     for (std::size_t c = begin; c < end; ++c) {
-      const std::uint32_t* row = &cells_[8 * c];
-      std::uint32_t* out = &sorted[8 * std::size_t(to[c])];
+      std::uint32_t* row = &cells_[8 * c];
+      std::array<std::uint32_t, 4> neighbours;
       for (std::uint32_t i = 0; i < 4; ++i) {
-        const std::uint32_t k = newIndex(std::uint32_t(c), i);
         const std::uint32_t n = row[4 + i] >> 2;
-        out[k] = row[i];
-        out[4 + k] = (to[n] << 2) | newIndex(n, row[4 + i] & 3u);
+        neighbours[newIndex(std::uint32_t(c), i)] = (to[n] << 2) | newIndex(n, row[4 + i] & 3u);
       }
+      std::copy(neighbours.begin(), neighbours.end(), row);
     }
   });
-  cells_.swap(sorted);
+  detail::parallelFor(nc, threads, [&](std::size_t begin, std::size_t end, unsigned) {
+    for (std::size_t c = begin; c < end; ++c)
+      std::copy(&cells_[8 * c], &cells_[8 * c] + 4, &cells_[8 * std::size_t(to[c]) + 4]);
+  });
+  detail::parallelFor(nc, threads, [&](std::size_t begin, std::size_t end, unsigned) {
+    for (std::size_t r = begin; r < end; ++r)
+      std::copy(vertices + 4 * r, vertices + 4 * r + 4, &cells_[8 * r]);
+  });
 }
 
 } // namespace pcl_gamma
