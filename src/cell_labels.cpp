@@ -115,9 +115,13 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
     if (std::isfinite(dt.point(0)[i]))
       largest = std::max(largest, std::fabs(dt.point(0)[i]));
   const int scale = largest > 0.0 ? exponentOf(largest) : 0;
-  std::vector<double> unit(3 * np);
-  for (std::size_t i = 0; i < 3 * np; ++i)
-    unit[i] = timesPow2(dt.point(0)[i], -scale);
+  std::vector<double> unit;
+  auto makeUnit = [&]() {
+    unit.resize(3 * np);
+    for (std::size_t i = 0; i < 3 * np; ++i)
+      unit[i] = timesPow2(dt.point(0)[i], -scale);
+  };
+  makeUnit();
   auto point = [&](std::uint32_t v) { return &unit[3 * std::size_t(v)]; };
   // A finite cell's circumsphere: its radius, its centre into \a centre.
   // The centres are not kept (24 bytes a cell, the largest array here on
@@ -131,16 +135,19 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
                             centre);
   };
   CellLabels out;
-  out.radius.resize(nc);
   std::vector<double>& radius = out.radius;
-  parallelFor(nc, threadCount(threads), [&](std::size_t begin, std::size_t end, unsigned) {
-    for (std::size_t c = begin; c < end; ++c) {
-      const auto cell = static_cast<std::uint32_t>(c);
-      double centre[3];
-      radius[c] =
-          dt.isInfinite(cell) ? std::numeric_limits<double>::infinity() : sphereOf(cell, centre);
-    }
-  });
+  auto makeRadii = [&]() {
+    radius.resize(nc);
+    parallelFor(nc, threadCount(threads), [&](std::size_t begin, std::size_t end, unsigned) {
+      for (std::size_t c = begin; c < end; ++c) {
+        const auto cell = static_cast<std::uint32_t>(c);
+        double centre[3];
+        radius[c] =
+            dt.isInfinite(cell) ? std::numeric_limits<double>::infinity() : sphereOf(cell, centre);
+      }
+    });
+  };
+  makeRadii();
 
   // The poles of each vertex. A hull vertex's first pole is at infinity
   // along the sum of its hull faces' area normals.
@@ -308,10 +315,12 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
       beyond[h] = std::clamp(dot3(w, e) / (nw * radius[b]), -1.0, 1.0);
   }
   // The flood needs the depths and the poles only: on millions of points
-  // it is the pipeline's peak of memory, so the rest goes first.
+  // it is the pipeline's peak of memory, so the rest goes first, the radii
+  // too (8 bytes a cell), made again after it.
   unit = std::vector<double>();
   normal = std::vector<double>();
   pole_dir = std::vector<double>();
+  radius = std::vector<double>();
 
   out.inside.assign(nc, 0);
   BucketQueue queue;
@@ -372,6 +381,11 @@ labelCells(const Delaunay3D& dt, const std::vector<char>* seen, unsigned threads
       continue;
     settle(c, (e & 1u) != 0);
   }
+  queue = BucketQueue(); // empty, but its buckets keep their capacity
+  depth = std::vector<std::array<float, 4>>();
+  best = std::vector<std::array<float, 2>>();
+  makeUnit();
+  makeRadii();
   return out;
 }
 
