@@ -18,9 +18,9 @@ namespace detail
  * from its vertex k to vertex (k + 1) % 3), bucketed by u (a counting sort
  * over the vertex ids) and sorted by v within a bucket: finding an edge is a
  * short search in one bucket, not one over all edges, which matters for the
- * millions of lookups of a closedness check. For fewer than kMaxTriangles
- * triangles (a triangle's index and its corner share 32 bits, so that an
- * edge is 8 bytes: tens of millions of them on millions of points). */
+ * millions of lookups of a closedness check. At most kMaxTriangles - 1
+ * triangles: an edge keeps its triangle's index and its corner in 32 bits,
+ * so that it is 8 bytes (tens of millions of them on millions of points). */
 class DirectedEdges
 {
 public:
